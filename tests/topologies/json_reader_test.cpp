@@ -48,7 +48,7 @@ TEST_CASE("wrong types and wrong array lengths name the value", "[json]") {
 
 TEST_CASE("numbers too large for a double are rejected, not turned into infinity", "[json]") {
     CHECK(error_of([] { tsim::topologies::parse_json_text(R"({"x": 1e400})", "f.json"); }) ==
-          "f.json: (document): unusable JSON: number overflow parsing '1e400'");
+          "f.json: (document): unusable JSON at line 1, column 7: number overflow parsing '1e400'");
 }
 
 TEST_CASE("malformed JSON and missing files are input errors with a position", "[json]") {

@@ -1,6 +1,7 @@
 #include "tsim/topologies/json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -43,29 +44,47 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
 }  // namespace
 
 json load_json_file(const std::string& path) {
+    // A directory opens as a stream that reads nothing, which would pass for an empty file.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open file for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
+    // Read in blocks up to a cap, so that a device or a runaway file (/dev/zero) is an error
+    // rather than the whole memory; README "Limits".
+    std::string text;
+    char block[1 << 16];
+    while (in.read(block, sizeof block) || in.gcount() > 0) {
+        text.append(block, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_json_file_bytes)
+            throw InputError(path, "", fmt::format("file is larger than {} MiB, the most a JSON input may have",
+                                                   max_json_file_bytes >> 20));
+    }
     if (in.bad()) throw InputError(path, "", "cannot read file");
-    return parse_json_text(buffer.str(), path);
+    return parse_json_text(text, path);
 }
 
 json parse_json_text(const std::string& text, const std::string& file) {
     try {
         return json::parse(text);
     } catch (const json::parse_error& e) {
-        // nlohmann's message carries its own prefix; keep only the explanation after "error: ".
+        // nlohmann's message is "[json.exception...] parse error at line L, column C: WHY"; keep WHY.
         std::string what = e.what();
-        if (auto pos = what.find("error: "); pos != std::string::npos) what = what.substr(pos + 7);
+        if (auto pos = what.find(": "); pos != std::string::npos) what = what.substr(pos + 2);
         const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
         const auto [line, column] = line_column(text, offset);
         throw InputError(file, "", fmt::format("malformed JSON at line {}, column {}: {}", line, column, what));
     } catch (const json::exception& e) {
-        // Number overflow (1e400) and similar: the text is JSON but not representable.
+        // Number overflow (1e400) and similar: the text is JSON but not representable. nlohmann
+        // names the token ("number overflow parsing '1e400'") but not where it is: find it.
         std::string what = e.what();
         if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-        throw InputError(file, "", fmt::format("unusable JSON: {}", what));
+        std::string where;
+        if (const auto open = what.find('\''), close = what.rfind('\''); open != std::string::npos && close > open + 1)
+            if (const auto at = text.find(what.substr(open + 1, close - open - 1)); at != std::string::npos) {
+                const auto [line, column] = line_column(text, at);
+                where = fmt::format(" at line {}, column {}", line, column);
+            }
+        throw InputError(file, "", fmt::format("unusable JSON{}: {}", where, what));
     }
 }
 

@@ -16,9 +16,13 @@
 
 namespace tsim::topologies {
 
-// Reads and parses a whole JSON file. A missing or unreadable file, or malformed JSON, throws
-// InputError (parse errors carry line and column).
+// Reads and parses a whole JSON file. A missing or unreadable file, a directory, a file larger
+// than max_json_file_bytes, or malformed JSON, throws InputError (parse errors carry line and
+// column).
 nlohmann::json load_json_file(const std::string& path);
+// JSON inputs are held whole in memory (the parsed document takes several times the text), so
+// their size is capped; streamed inputs (CSV trajectories) are not.
+inline constexpr std::size_t max_json_file_bytes = std::size_t{64} << 20;
 // The same for text already in memory (`file` names it in errors).
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 
