@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tsim/topologies/input_error.hpp"
+#include "tsim/topologies/json_reader.hpp"
 
 namespace tsim::fuzz {
 
@@ -18,5 +19,18 @@ int run_reader(const std::uint8_t* data, std::size_t size, Reader&& reader) {
     }
     return 0;
 }
+
+// For the JSON formats: the bytes parsed as the file `file`, then `reader` on the document.
+template <class Reader>
+int run_json_reader(const std::uint8_t* data, std::size_t size, const std::string& file, Reader&& reader) {
+    return run_reader(data, size, [&](const std::string& text) {
+        const nlohmann::json document = tsim::topologies::parse_json_text(text, file);
+        reader(tsim::topologies::JsonReader(document, file));
+    });
+}
+
+// A path in the source tree, so that the names a document refers to (boards, hardware files)
+// resolve to the shipped configs/ files whatever the fuzzer's working directory.
+inline std::string source_path(const std::string& relative) { return std::string(TSIM_SOURCE_DIR) + "/" + relative; }
 
 }  // namespace tsim::fuzz

@@ -1,0 +1,8 @@
+// Fuzzes the board reader (configs/boards/ files of kind "board").
+#include "fuzz_input.hpp"
+#include "tsim/topologies/board.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return tsim::fuzz::run_json_reader(data, size, "board.json",
+                                       [](const tsim::topologies::JsonReader& r) { (void)tsim::topologies::read_board(r); });
+}
