@@ -100,6 +100,8 @@ run_fuzz() {
       -artifact_prefix="$fdir/crashes/$name-" -print_final_stats=0 \
       "$scratch" "tests/fuzz/corpus/$name" > "$fdir/fuzz-$name.log" 2>&1 \
       || { tail -n 40 "$fdir/fuzz-$name.log"; echo "fuzz: $name FAILED"; return 1; }
+    # libFuzzer's last status line: executions, coverage, corpus size.
+    grep -E '^#[0-9]+[[:space:]]+DONE' "$fdir/fuzz-$name.log" | tail -n 1 | sed "s/^/fuzz: $name: /" || true
   done
   echo "fuzz: all harnesses ran without a finding"
 }
