@@ -1,7 +1,6 @@
 // Fuzzes the experiment reader as if the input were a file in configs/experiments/: the shipped
 // boards and hardware files are what relative names resolve to. An input whose first line is
 // "--set KEY=VALUE" has that setting applied first, as `tsim run --set` does.
-#include <memory>
 
 #include "fuzz_input.hpp"
 #include "tsim/topologies/experiment.hpp"
@@ -23,6 +22,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const std::size_t eq = std::min(setting.find('='), setting.size());
             apply_setting(document, setting.substr(0, eq), setting.substr(std::min(eq + 1, setting.size())));
         }
-        (void)read_experiment(std::make_shared<const nlohmann::json>(std::move(document)), file);
+        (void)read_experiment(document, file);
     });
 }
