@@ -18,6 +18,7 @@ add_library(tsim_topologies
   src/document_kind.cpp
   src/platform_network.cpp
   src/experiment_runner.cpp
+  src/sequential_baseline.cpp
   src/robot_json.cpp
   src/trajectory_file.cpp
   src/sweep.cpp

@@ -19,6 +19,7 @@
 #include "tsim/topologies/experiment.hpp"
 #include "tsim/topologies/experiment_runner.hpp"
 #include "tsim/topologies/robot_json.hpp"
+#include "tsim/topologies/sequential_baseline.hpp"
 
 namespace tsim::tools {
 
@@ -187,20 +188,13 @@ int simulate(const RunOptions& o) {
     if (!o.csv.empty()) csv.emplace(o.csv);
 
     std::vector<Outcome> outcomes;
-    std::optional<Picoseconds> sequential;
+    std::vector<Picoseconds> periods;
     for (const auto& v : e.variants) {
         outcomes.push_back({run_variant(e, v, robot, hardware, samples), std::nullopt});
-        if (v.variant == Variant::sequential && !sequential) sequential = outcomes.back().run.period;
+        periods.push_back(outcomes.back().run.period);
     }
-    if (!sequential) {
-        // The baseline: the sequential version on one T805 of the first variant's platform.
-        VariantSpec baseline = e.variants.front();
-        baseline.variant = Variant::sequential;
-        baseline.mapping = MappingSpec{baseline.mapping.where, Variant::sequential, false, {}};
-        sequential = run_variant(e, baseline, robot, hardware, samples).period;
-    }
-    for (auto& oc : outcomes)
-        oc.speedup = static_cast<double>(sequential->count()) / static_cast<double>(oc.run.period.count());
+    const Picoseconds sequential = sequential_baseline(e, periods, robot, hardware, samples);
+    for (auto& oc : outcomes) oc.speedup = speedup(sequential, oc.run.period);
 
     std::vector<std::unique_ptr<OutputFile>> files;
     for (const auto& oc : outcomes) {

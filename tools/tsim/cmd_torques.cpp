@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "output_file.hpp"
+#include "tsim/dynamics/torque_error.hpp"
 #include "tsim/dynamics/variants.hpp"
 #include "tsim/topologies/input_error.hpp"
 #include "tsim/topologies/robot_json.hpp"
@@ -92,34 +93,9 @@ Variant variant_of(const std::string& s) {
     return s == "sequential" ? Variant::sequential : s == "prediction" ? Variant::prediction : Variant::modified;
 }
 
-struct ErrorSummary {
-    double max_abs = 0, sum_sq_abs = 0, max_rel = 0, sum_sq_rel = 0;
-    std::size_t values = 0, samples = 0;
-
-    void add(const std::vector<double>& tau, const std::vector<double>& exact) {
-        double diff_sq = 0, exact_sq = 0;
-        for (std::size_t i = 0; i < tau.size(); ++i) {
-            const double e = tau[i] - exact[i];
-            max_abs = std::max(max_abs, std::abs(e));
-            sum_sq_abs += e * e;
-            diff_sq += e * e;
-            exact_sq += exact[i] * exact[i];
-            ++values;
-        }
-        if (exact_sq > 0) {  // a sample with all torques exactly zero has no relative error
-            const double rel = std::sqrt(diff_sq / exact_sq);
-            max_rel = std::max(max_rel, rel);
-            sum_sq_rel += rel * rel;
-            ++samples;
-        }
-    }
-    double rms_abs() const { return values ? std::sqrt(sum_sq_abs / static_cast<double>(values)) : 0; }
-    double rms_rel() const { return samples ? std::sqrt(sum_sq_rel / static_cast<double>(samples)) : 0; }
-};
-
 // Runs the chosen version in precision S beside the exact double sweep, writing the CSV.
 template <class S>
-ErrorSummary run_samples(const TorquesOptions& o, const dynamics::Robot& robot, dynamics::Trajectory& trajectory,
+dynamics::TorqueError run_samples(const TorquesOptions& o, const dynamics::Robot& robot, dynamics::Trajectory& trajectory,
                          std::ostream& csv) {
     const std::size_t n = robot.joints();
     dynamics::VariantRunner<S> runner(dynamics::make_robot_model<S>(robot), variant_of(o.variant),
@@ -129,7 +105,7 @@ ErrorSummary run_samples(const TorquesOptions& o, const dynamics::Robot& robot, 
     for (std::size_t i = 1; i <= n; ++i) csv << ",tau" << i;
     for (std::size_t i = 1; i <= n; ++i) csv << ",exact_tau" << i;
     csv << '\n';
-    ErrorSummary summary;
+    dynamics::TorqueError summary;
     std::vector<double> tau(n), reference(n);
     for (std::size_t k = 0; k < o.samples; ++k) {
         const double t = static_cast<double>(k) * o.dt;
@@ -148,7 +124,7 @@ int run_trajectory(const TorquesOptions& o) {
     const dynamics::Robot robot = load_robot(o);
     const auto trajectory = topologies::open_trajectory(o.trajectory, robot.joints());
     OutputFile csv(o.csv);
-    const ErrorSummary e = o.precision == "float" ? run_samples<float>(o, robot, *trajectory, csv.stream())
+    const dynamics::TorqueError e = o.precision == "float" ? run_samples<float>(o, robot, *trajectory, csv.stream())
                                                   : run_samples<double>(o, robot, *trajectory, csv.stream());
     csv.commit();
     std::string out;
@@ -156,7 +132,7 @@ int run_trajectory(const TorquesOptions& o) {
         out = fmt::format(
             "{{\"variant\": \"{}\", \"predictor\": \"{}\", \"precision\": \"{}\", \"samples\": {}, \"dt\": {:.17g}, "
             "\"error\": {{\"max_abs\": {:.17g}, \"rms_abs\": {:.17g}, \"max_rel\": {:.17g}, \"rms_rel\": {:.17g}}}}}\n",
-            o.variant, o.predictor, o.precision, o.samples, o.dt, e.max_abs, e.rms_abs(), e.max_rel, e.rms_rel());
+            o.variant, o.predictor, o.precision, o.samples, o.dt, e.max_abs(), e.rms_abs(), e.max_rel(), e.rms_rel());
     } else {
         out = fmt::format(
             "{}: {} version{}, {} precision, {} samples every {} s; torques in {}\n"
@@ -165,7 +141,7 @@ int run_trajectory(const TorquesOptions& o) {
             "  relative  max {:.6e}  RMS {:.6e}  (|tau - exact| / |exact| per sample)\n",
             robot.name.empty() ? o.robot : robot.name, o.variant,
             o.variant == "sequential" ? "" : fmt::format(" with the {} predictor", o.predictor), o.precision, o.samples,
-            o.dt, o.csv, e.max_abs, e.rms_abs(), e.max_rel, e.rms_rel());
+            o.dt, o.csv, e.max_abs(), e.rms_abs(), e.max_rel(), e.rms_rel());
     }
     std::fputs(out.c_str(), stdout);
     return exit_ok;

@@ -5,10 +5,12 @@
 #include <optional>
 #include <string>
 
+#include "tsim/dynamics/torque_error.hpp"
 #include "tsim/dynamics/variants.hpp"
 #include "tsim/topologies/experiment.hpp"
 #include "tsim/topologies/experiment_runner.hpp"
 #include "tsim/topologies/robot_json.hpp"
+#include "tsim/topologies/sequential_baseline.hpp"
 #include "tsim/topologies/trajectory_file.hpp"
 
 namespace tsim::tools {
@@ -18,41 +20,13 @@ namespace {
 using namespace tsim::topologies;
 using sim::Picoseconds;
 
-// The torques the host received against the exact ones: the largest and the RMS difference over
-// every joint and sample, and per sample the relative difference |tau - exact| / |exact|
-// (Euclidean norms), its largest and its RMS over the samples (a sample whose exact torques are
-// all zero has none). The same definitions as `tsim torques --variant`.
-struct TorqueError {
-    double max_abs = 0, sum_sq_abs = 0, max_rel = 0, sum_sq_rel = 0;
-    std::size_t values = 0, samples = 0;
-
-    void add(const std::vector<double>& tau, std::span<const double> exact) {
-        double diff_sq = 0, exact_sq = 0;
-        for (std::size_t i = 0; i < tau.size(); ++i) {
-            const double e = tau[i] - exact[i];
-            max_abs = std::max(max_abs, std::abs(e));
-            diff_sq += e * e;
-            exact_sq += exact[i] * exact[i];
-        }
-        sum_sq_abs += diff_sq;
-        values += tau.size();
-        if (exact_sq > 0) {
-            const double rel = std::sqrt(diff_sq / exact_sq);
-            max_rel = std::max(max_rel, rel);
-            sum_sq_rel += rel * rel;
-            ++samples;
-        }
-    }
-    double rms_abs() const { return values ? std::sqrt(sum_sq_abs / static_cast<double>(values)) : 0; }
-    double rms_rel() const { return samples ? std::sqrt(sum_sq_rel / static_cast<double>(samples)) : 0; }
-};
-
-// The exact (sequential, double) torques of the experiment's samples, by the dynamics library.
-TorqueError torque_error(const Experiment& e, const dynamics::Robot& robot, const std::vector<std::vector<double>>& tau) {
+// The torques the host received against the exact (sequential, double) torques of the
+// experiment's samples, by the dynamics library.
+dynamics::TorqueError torque_error(const Experiment& e, const dynamics::Robot& robot, const std::vector<std::vector<double>>& tau) {
     dynamics::VariantRunner<double> exact(dynamics::make_robot_model<double>(robot), dynamics::Variant::sequential,
                                           dynamics::Predictor::hold);
     const auto trajectory = open_trajectory(e.trajectory_path, robot.joints());
-    TorqueError error;
+    dynamics::TorqueError error;
     for (std::size_t k = 0; k < tau.size(); ++k) {
         const dynamics::JointState s = trajectory->at(static_cast<double>(k) * e.dt_s);
         error.add(tau[k], exact.step(dynamics::host_messages<double>(s.q, s.qd, s.qdd)));
@@ -80,10 +54,10 @@ void add_utilisation(MetricRow& row, const std::string& what, const std::vector<
 }
 
 MetricRow report_row(const Experiment& e, const dynamics::Robot& robot, const VariantRun& r, Picoseconds sequential) {
-    const double speedup = static_cast<double>(sequential.count()) / static_cast<double>(r.period.count());
+    const double speedup = topologies::speedup(sequential, r.period);
     const auto& c = r.components;
     const std::size_t i = r.formula_joint;
-    const TorqueError error = torque_error(e, robot, r.tau);
+    const dynamics::TorqueError error = torque_error(e, robot, r.tau);
     MetricRow row = {
         {"variant", std::string(to_string(r.variant))},
         {"platform", r.platform},
@@ -118,9 +92,9 @@ MetricRow report_row(const Experiment& e, const dynamics::Robot& robot, const Va
                               {"simulated_samples", std::to_string(r.samples)},
                               {"simulated_s", seconds(r.end_time)},
                               {"events", std::to_string(r.events)},
-                              {"tau_error_max_Nm", format_number(error.max_abs)},
+                              {"tau_error_max_Nm", format_number(error.max_abs())},
                               {"tau_error_rms_Nm", format_number(error.rms_abs())},
-                              {"tau_error_max_rel", format_number(error.max_rel)},
+                              {"tau_error_max_rel", format_number(error.max_rel())},
                               {"tau_error_rms_rel", format_number(error.rms_rel())},
                           });
     return row;
@@ -131,21 +105,14 @@ std::vector<MetricRow> run_experiment(const SweepRun& run) {
     const dynamics::Robot robot = load_robot(e.robot_path);
     const HardwareSet hardware = load_hardware(e);
     std::vector<VariantRun> runs;
-    std::optional<Picoseconds> sequential;
+    std::vector<Picoseconds> periods;
     for (const auto& v : e.variants) {
         runs.push_back(run_variant(e, v, robot, hardware, e.samples));
-        if (v.variant == Variant::sequential && !sequential) sequential = runs.back().period;
+        periods.push_back(runs.back().period);
     }
-    if (!sequential) {
-        // Speedup is against the sequential version on one T805 of the first variant's platform,
-        // as `tsim run` reports it.
-        VariantSpec baseline = e.variants.front();
-        baseline.variant = Variant::sequential;
-        baseline.mapping = MappingSpec{baseline.mapping.where, Variant::sequential, false, {}};
-        sequential = run_variant(e, baseline, robot, hardware, e.samples).period;
-    }
+    const Picoseconds sequential = sequential_baseline(e, periods, robot, hardware, e.samples);
     std::vector<MetricRow> rows;
-    for (const auto& r : runs) rows.push_back(report_row(e, robot, r, *sequential));
+    for (const auto& r : runs) rows.push_back(report_row(e, robot, r, sequential));
     return rows;
 }
 
