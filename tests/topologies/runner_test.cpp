@@ -38,13 +38,16 @@ struct Runs {
     std::vector<VariantRun> runs;
 };
 
-Runs run_all(const nlohmann::json& changes, std::size_t samples) {
+Runs run_all(const nlohmann::json& changes, std::size_t samples, Feeding feeding = Feeding::host_fed) {
     Runs r{experiment_of(experiment_json(changes)), {}, {}, {}};
     r.robot = load_robot(r.experiment.robot_path);
     r.hardware = load_hardware(r.experiment);
-    for (const auto& v : r.experiment.variants) r.runs.push_back(run_variant(r.experiment, v, r.robot, r.hardware, samples));
+    for (const auto& v : r.experiment.variants)
+        r.runs.push_back(run_variant(r.experiment, v, r.robot, r.hardware, samples, feeding));
     return r;
 }
+
+constexpr Feeding feedings[] = {Feeding::host_fed, Feeding::free_running};
 
 // The torques dynamics::VariantRunner gives for the same experiment, sample by sample.
 template <class S>
@@ -75,15 +78,17 @@ Picoseconds slowest_task(const VariantRun& r) {
 TEST_CASE("the simulated network returns the dynamics library's torques bit for bit", "[runner]") {
     for (const char* precision : {"float", "double"}) {
         for (const char* predictor : {"hold", "linear"}) {
-            INFO(precision << " " << predictor);
-            const std::size_t samples = 8;
-            const Runs r = run_all({{"precision", precision}, {"predictor", predictor}}, samples);
-            for (const auto& run : r.runs) {
-                INFO(to_string(run.variant));
-                const auto want = std::string(precision) == "float" ? reference_torques<float>(r, run.variant, samples)
-                                                                    : reference_torques<double>(r, run.variant, samples);
-                REQUIRE(run.tau.size() == samples);
-                for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
+            for (const Feeding feeding : feedings) {
+                INFO(precision << " " << predictor << " " << to_string(feeding));
+                const std::size_t samples = 8;
+                const Runs r = run_all({{"precision", precision}, {"predictor", predictor}}, samples, feeding);
+                for (const auto& run : r.runs) {
+                    INFO(to_string(run.variant));
+                    const auto want = std::string(precision) == "float" ? reference_torques<float>(r, run.variant, samples)
+                                                                        : reference_torques<double>(r, run.variant, samples);
+                    REQUIRE(run.tau.size() == samples);
+                    for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
+                }
             }
         }
     }
@@ -91,22 +96,28 @@ TEST_CASE("the simulated network returns the dynamics library's torques bit for 
 
 TEST_CASE("the simulated period is never below the paper's formula from the same component times", "[runner]") {
     for (const char* speed : {"20", "10", "5"}) {
-        INFO("link speed " << speed);
-        const Runs r = run_all({{"link_speed_mbit_s", std::stoi(speed)}}, 12);
-        for (const auto& run : r.runs) {
-            INFO(to_string(run.variant));
-            CHECK(run.period >= run.formula);
+        for (const Feeding feeding : feedings) {
+            INFO("link speed " << speed << " " << to_string(feeding));
+            const Runs r = run_all({{"link_speed_mbit_s", std::stoi(speed)}}, 12, feeding);
+            for (const auto& run : r.runs) {
+                INFO(to_string(run.variant));
+                CHECK(run.period >= run.formula);
+            }
         }
     }
 }
 
 TEST_CASE("the period minus the formula is exactly the sum of the reported breakdown", "[runner]") {
-    const Runs r = run_all(nlohmann::json::object(), 12);
-    for (const auto& run : r.runs) {
-        const Breakdown& b = run.breakdown;
-        CHECK(run.period - run.formula == b.cpu_sharing + b.channel_instructions + b.forwarding + b.scheduling + b.waiting);
-        CHECK(b.channel_instructions >= Picoseconds::zero());
-        CHECK(b.scheduling >= Picoseconds::zero());
+    for (const Feeding feeding : feedings) {
+        for (const auto& run : run_all(nlohmann::json::object(), 12, feeding).runs) {
+            INFO(to_string(run.variant) << " " << to_string(feeding));
+            const Breakdown& b = run.breakdown;
+            CHECK(run.period - run.formula ==
+                  b.cpu_sharing + b.channel_instructions + b.forwarding + b.io + b.scheduling + b.waiting);
+            CHECK(b.io >= Picoseconds::zero());
+            CHECK(b.channel_instructions >= Picoseconds::zero());
+            CHECK(b.scheduling >= Picoseconds::zero());
+        }
     }
 }
 
@@ -209,6 +220,43 @@ TEST_CASE("generated mappings for 1 to 12 joints run without deadlock on enough 
         for (const auto& run : r.runs) {
             CHECK(run.tau.back().size() == n);
             CHECK(run.period > Picoseconds::zero());
+        }
+    }
+}
+
+TEST_CASE("free running, no byte crosses the host link and no process runs on the host", "[runner]") {
+    const Runs r = run_all(nlohmann::json::object(), 10, Feeding::free_running);
+    for (const auto& run : r.runs) {
+        INFO(to_string(run.variant));
+        CHECK(run.feeding == Feeding::free_running);
+        // The host adapter's wire and the root transputer's wire to it (fast9: a.T0 link 0) stay idle.
+        for (const auto& link : run.links) {
+            CHECK(link.name != "host out");
+            CHECK(link.name != "a.T0.0 out");
+        }
+        // Nothing at all is recorded on the host's tracks (its adapter link, its processes).
+        const auto& tracks = run.recording.tracks();
+        for (const auto& iv : run.recording.intervals()) CHECK(tracks[iv.track].name.rfind("host", 0) != 0);
+    }
+}
+
+TEST_CASE("the start-up is a property of the run's beginning: a longer run finds the same one", "[runner]") {
+    // The first samples' events do not depend on how many follow, so the start-up, found from the
+    // steady window's repeating pattern, must come out the same for 40 and 60 samples; 40 are
+    // enough for every variant of the default job to settle, host fed and free running.
+    for (const Feeding feeding : feedings) {
+        const Runs shorter = run_all(nlohmann::json::object(), 40, feeding);
+        const Runs longer = run_all(nlohmann::json::object(), 60, feeding);
+        for (std::size_t v = 0; v < shorter.runs.size(); ++v) {
+            const Startup& a = shorter.runs[v].startup;
+            const Startup& b = longer.runs[v].startup;
+            INFO(to_string(shorter.runs[v].variant) << " " << to_string(feeding));
+            REQUIRE(a.samples_to_settle.has_value());
+            CHECK(a.samples_to_settle == b.samples_to_settle);
+            CHECK(a.cycle == b.cycle);
+            CHECK(a.settled_at == b.settled_at);
+            CHECK(a.first_tau == shorter.runs[v].first_sample);
+            CHECK(*a.settled_at >= a.first_tau);
         }
     }
 }

@@ -36,9 +36,14 @@ struct RunOptions {
     std::string csv, trace, gantt;
 };
 
-struct Outcome {
+struct Measured {
     VariantRun run;
     std::optional<double> speedup;
+};
+
+// Every variant is run twice: as the paper feeds it (host_fed) and free running.
+struct Outcome {
+    Measured host_fed, free_running;
 };
 
 double seconds(Picoseconds p) { return p.seconds(); }
@@ -71,38 +76,54 @@ std::string use_json(const std::vector<UnitUse>& uses) {
     return out + "}";
 }
 
+std::string startup_json(const Startup& s) {
+    return fmt::format("{{\"first_tau_s\": {}, \"samples_to_settle\": {}, \"cycle\": {}, \"settled_s\": {}}}",
+                       json_number(seconds(s.first_tau)), s.samples_to_settle ? std::to_string(*s.samples_to_settle) : "null",
+                       s.cycle ? std::to_string(*s.cycle) : "null", json_time(s.settled_at));
+}
+
+// The keys one simulated run reports, host fed or free running.
+std::string run_json(const Measured& m) {
+    const VariantRun& r = m.run;
+    const ComponentTimes& c = r.components;
+    const Breakdown& b = r.breakdown;
+    std::string tau;
+    for (std::size_t i = 0; i < r.tau.back().size(); ++i) tau += fmt::format("{}{:.17g}", i ? ", " : "", r.tau.back()[i]);
+    const auto speedup = m.speedup;
+    return fmt::format(
+        "\"feeding\": \"{}\", \"period_s\": {}, \"formula_s\": {}, "
+        "\"ratio\": {}, \"formula_joint\": {}, \"latency_s\": {}, \"first_sample_s\": {}, \"startup\": {}, \"speedup\": {}, "
+        "\"efficiency\": {}, \"steady_window\": [{}, {}], \"simulated_s\": {}, \"events\": {}, "
+        "\"components\": {{\"forward_s\": {}, \"backward_s\": {}, \"forward_to_forward_s\": {}, "
+        "\"forward_to_backward_s\": {}, \"backward_to_backward_s\": {}, \"next_forward_to_backward_s\": {}, "
+        "\"host_to_forward_s\": {}, \"backward_to_host_s\": {}}}, "
+        "\"breakdown\": {{\"processor\": \"{}\", \"cpu_sharing_s\": {}, \"channel_instructions_s\": {}, "
+        "\"forwarding_s\": {}, \"io_s\": {}, \"scheduling_s\": {}, \"waiting_s\": {}}}, "
+        "\"cpu_utilisation\": {}, \"link_utilisation\": {}, \"tau\": [{}]",
+        to_string(r.feeding), json_number(seconds(r.period)), json_number(seconds(r.formula)), json_number(ratio(r)),
+        r.formula_joint, json_number(seconds(r.latency)), json_number(seconds(r.first_sample)), startup_json(r.startup),
+        speedup ? json_number(*speedup) : "null",
+        speedup ? json_number(*speedup / static_cast<double>(r.processors)) : "null", r.window_begin, r.window_end - 1,
+        json_number(seconds(r.end_time)), r.events, times_json(c.forward), times_json(c.backward),
+        times_json(c.forward_to_forward), times_json(c.forward_to_backward), times_json(c.backward_to_backward),
+        times_json(c.next_forward_to_backward), times_json(c.host_to_forward), times_json(c.backward_to_host),
+        b.processor, json_number(seconds(b.cpu_sharing)), json_number(seconds(b.channel_instructions)),
+        json_number(seconds(b.forwarding)), json_number(seconds(b.io)), json_number(seconds(b.scheduling)),
+        json_number(seconds(b.waiting)), use_json(r.cpus), use_json(r.links), tau);
+}
+
 std::string report_json(const Experiment& e, const std::vector<Outcome>& outcomes) {
     std::string out = fmt::format("{{\"experiment\": \"{}\", \"robot\": \"{}\", \"samples\": {}, \"dt_s\": {}, \"precision\": \"{}\", "
                                   "\"predictor\": \"{}\", \"variants\": [",
-                                  e.name, e.robot_path, outcomes.front().run.samples, json_number(e.dt_s),
+                                  e.name, e.robot_path, outcomes.front().host_fed.run.samples, json_number(e.dt_s),
                                   to_string(e.precision), dynamics::name_of(e.predictor));
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
-        const VariantRun& r = outcomes[k].run;
-        const ComponentTimes& c = r.components;
-        const Breakdown& b = r.breakdown;
-        std::string tau;
-        for (std::size_t i = 0; i < r.tau.back().size(); ++i) tau += fmt::format("{}{:.17g}", i ? ", " : "", r.tau.back()[i]);
-        const auto speedup = outcomes[k].speedup;
-        out += fmt::format(
-            "{}{{\"variant\": \"{}\", \"platform\": \"{}\", \"processors\": {}, \"period_s\": {}, \"formula_s\": {}, "
-            "\"ratio\": {}, \"formula_joint\": {}, \"latency_s\": {}, \"first_sample_s\": {}, \"speedup\": {}, "
-            "\"efficiency\": {}, \"steady_window\": [{}, {}], \"simulated_s\": {}, \"events\": {}, "
-            "\"components\": {{\"forward_s\": {}, \"backward_s\": {}, \"forward_to_forward_s\": {}, "
-            "\"forward_to_backward_s\": {}, \"backward_to_backward_s\": {}, \"next_forward_to_backward_s\": {}, "
-            "\"host_to_forward_s\": {}, \"backward_to_host_s\": {}}}, "
-            "\"breakdown\": {{\"processor\": \"{}\", \"cpu_sharing_s\": {}, \"channel_instructions_s\": {}, "
-            "\"forwarding_s\": {}, \"scheduling_s\": {}, \"waiting_s\": {}}}, "
-            "\"cpu_utilisation\": {}, \"link_utilisation\": {}, \"tau\": [{}]}}",
-            k ? ", " : "", to_string(r.variant), r.platform, r.processors, json_number(seconds(r.period)),
-            json_number(seconds(r.formula)), json_number(ratio(r)), r.formula_joint, json_number(seconds(r.latency)),
-            json_number(seconds(r.first_sample)), speedup ? json_number(*speedup) : "null",
-            speedup ? json_number(*speedup / static_cast<double>(r.processors)) : "null", r.window_begin, r.samples - 1,
-            json_number(seconds(r.end_time)), r.events, times_json(c.forward), times_json(c.backward),
-            times_json(c.forward_to_forward), times_json(c.forward_to_backward), times_json(c.backward_to_backward),
-            times_json(c.next_forward_to_backward), times_json(c.host_to_forward), times_json(c.backward_to_host),
-            b.processor, json_number(seconds(b.cpu_sharing)), json_number(seconds(b.channel_instructions)),
-            json_number(seconds(b.forwarding)), json_number(seconds(b.scheduling)), json_number(seconds(b.waiting)),
-            use_json(r.cpus), use_json(r.links), tau);
+        const VariantRun& r = outcomes[k].host_fed.run;
+        out += fmt::format("{}{{\"variant\": \"{}\", \"platform\": \"{}\", \"processors\": {}, {}, \"host_io_s\": {}, "
+                           "\"free_running\": {{{}}}}}",
+                           k ? ", " : "", to_string(r.variant), r.platform, r.processors, run_json(outcomes[k].host_fed),
+                           json_number(seconds(r.period - outcomes[k].free_running.run.period)),
+                           run_json(outcomes[k].free_running));
     }
     return out + "]}\n";
 }
@@ -116,58 +137,86 @@ std::string formula_text(Variant v) {
     return "";
 }
 
-std::string report_table(const Experiment& e, const std::vector<Outcome>& outcomes) {
-    const VariantRun& first = outcomes.front().run;
-    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor (times in microseconds)\n\n",
-                                  e.name, first.tau.front().size(), first.samples, e.dt_s, to_string(e.precision),
-                                  dynamics::name_of(e.predictor));
-    out += fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>8} {:>6}  {}\n", "variant", "procs", "period",
-                       "formula", "ratio", "latency", "1st sample", "speedup", "effic.", "platform");
-    for (const auto& o : outcomes) {
+// "K/C": K samples before the intervals repeat with a cycle of C samples.
+std::string startup_text(const Startup& s) {
+    return s.samples_to_settle ? fmt::format("{}/{}", *s.samples_to_settle, *s.cycle) : std::string("-");
+}
+
+std::string summary_rows(const std::vector<Outcome>& outcomes, Measured Outcome::*feeding) {
+    std::string out = fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", "variant",
+                                  "procs", "period", "formula", "ratio", "latency", "1st tau", "settle", "settled at",
+                                  "speedup", "effic.", "platform");
+    for (const auto& outcome : outcomes) {
+        const Measured& o = outcome.*feeding;
         const VariantRun& r = o.run;
-        out += fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>8} {:>6}  {}\n", to_string(r.variant),
-                           r.processors, us(r.period), us(r.formula), ratio(r), us(r.latency), us(r.first_sample),
+        out += fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", to_string(r.variant),
+                           r.processors, us(r.period), us(r.formula), ratio(r), us(r.latency), us(r.startup.first_tau),
+                           startup_text(r.startup), us(r.startup.settled_at),
                            o.speedup ? fmt::format("{:.2f}", *o.speedup) : "-",
                            o.speedup ? fmt::format("{:.2f}", *o.speedup / static_cast<double>(r.processors)) : "-",
                            r.platform);
     }
-    for (const auto& o : outcomes) {
-        const VariantRun& r = o.run;
-        const ComponentTimes& c = r.components;
-        const Breakdown& b = r.breakdown;
-        out += fmt::format("\n{} (steady window: samples {}..{}; formula {} at i = {})\n", to_string(r.variant),
-                           r.window_begin, r.samples - 1, formula_text(r.variant), r.formula_joint);
-        out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "i", "t(F_i)", "t(B_i)", "F->F+1",
-                           "F->B", "B+1->B", "F+1->B", "host->F", "B->host");
-        for (std::size_t i = 0; i < c.forward.size(); ++i)
-            out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", i + 1, us(c.forward[i]),
-                               us(c.backward[i]), us(c.forward_to_forward[i]), us(c.forward_to_backward[i]),
-                               us(c.backward_to_backward[i]), us(c.next_forward_to_backward[i]), us(c.host_to_forward[i]),
-                               us(c.backward_to_host[i]));
-        out += fmt::format("  period - formula = {} on {}: CPU sharing {} + channel instructions {} + forwarding {} + "
-                           "scheduling {} + waiting {}\n",
-                           us(r.period - r.formula), b.processor, us(b.cpu_sharing), us(b.channel_instructions),
-                           us(b.forwarding), us(b.scheduling), us(b.waiting));
-        out += "  CPU utilisation:";
-        for (const auto& u : r.cpus) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
-        out += "\n  link utilisation:";
-        for (const auto& u : r.links) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
-        out += "\n  tau (last sample):";
-        for (const double t : r.tau.back()) out += fmt::format(" {:.6g}", t);
-        out += "\n";
-    }
+    return out;
+}
+
+std::string details(const Measured& o) {
+    const VariantRun& r = o.run;
+    const ComponentTimes& c = r.components;
+    const Breakdown& b = r.breakdown;
+    std::string out = fmt::format("\n{}, {} (steady window: samples {}..{}; formula {} at i = {})\n", to_string(r.variant),
+                                  to_string(r.feeding), r.window_begin, r.window_end - 1, formula_text(r.variant), r.formula_joint);
+    out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "i", "t(F_i)", "t(B_i)", "F->F+1", "F->B",
+                       "B+1->B", "F+1->B", r.feeding == Feeding::host_fed ? "host->F" : "src->F",
+                       r.feeding == Feeding::host_fed ? "B->host" : "B->sink");
+    for (std::size_t i = 0; i < c.forward.size(); ++i)
+        out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", i + 1, us(c.forward[i]),
+                           us(c.backward[i]), us(c.forward_to_forward[i]), us(c.forward_to_backward[i]),
+                           us(c.backward_to_backward[i]), us(c.next_forward_to_backward[i]), us(c.host_to_forward[i]),
+                           us(c.backward_to_host[i]));
+    out += fmt::format("  period - formula = {} on {}: CPU sharing {} + channel instructions {} + forwarding {} + "
+                       "I/O {} + scheduling {} + waiting {}\n",
+                       us(r.period - r.formula), b.processor, us(b.cpu_sharing), us(b.channel_instructions),
+                       us(b.forwarding), us(b.io), us(b.scheduling), us(b.waiting));
+    out += "  CPU utilisation:";
+    for (const auto& u : r.cpus) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
+    out += "\n  link utilisation:";
+    for (const auto& u : r.links) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
+    out += "\n  tau (last sample):";
+    for (const double t : r.tau.back()) out += fmt::format(" {:.6g}", t);
+    return out + "\n";
+}
+
+std::string report_table(const Experiment& e, const std::vector<Outcome>& outcomes) {
+    const VariantRun& first = outcomes.front().host_fed.run;
+    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor (times in microseconds)\n",
+                                  e.name, first.tau.front().size(), first.samples, e.dt_s, to_string(e.precision),
+                                  dynamics::name_of(e.predictor));
+    out += "\nhost fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)\n";
+    out += summary_rows(outcomes, &Outcome::host_fed);
+    out += "\nfree running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)\n";
+    out += summary_rows(outcomes, &Outcome::free_running);
+    out += "\nhost I/O (host-fed period - free-running period):";
+    for (const auto& o : outcomes)
+        out += fmt::format(" {} {}", to_string(o.host_fed.run.variant), us(o.host_fed.run.period - o.free_running.run.period));
+    out += "\n";
+    for (const auto& o : outcomes) out += details(o.host_fed) + details(o.free_running);
     return out;
 }
 
 std::string report_csv(const std::vector<Outcome>& outcomes) {
-    std::string out = "variant,platform,processors,period_s,formula_s,ratio,latency_s,first_sample_s,speedup,efficiency\n";
-    for (const auto& o : outcomes) {
-        const VariantRun& r = o.run;
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", to_string(r.variant), r.platform, r.processors,
-                           json_number(seconds(r.period)), json_number(seconds(r.formula)), json_number(ratio(r)),
-                           json_number(seconds(r.latency)), json_number(seconds(r.first_sample)),
-                           o.speedup ? json_number(*o.speedup) : "", o.speedup ? json_number(*o.speedup / static_cast<double>(r.processors)) : "");
-    }
+    std::string out = "variant,platform,processors,period_s,formula_s,ratio,latency_s,first_sample_s,speedup,efficiency,"
+                      "feeding,samples_to_settle,settled_s\n";
+    for (const auto& outcome : outcomes)
+        for (const Measured* o : {&outcome.host_fed, &outcome.free_running}) {
+            const VariantRun& r = o->run;
+            out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", to_string(r.variant), r.platform, r.processors,
+                               json_number(seconds(r.period)), json_number(seconds(r.formula)), json_number(ratio(r)),
+                               json_number(seconds(r.latency)), json_number(seconds(r.first_sample)),
+                               o->speedup ? json_number(*o->speedup) : "",
+                               o->speedup ? json_number(*o->speedup / static_cast<double>(r.processors)) : "", to_string(r.feeding),
+                               r.startup.samples_to_settle ? std::to_string(*r.startup.samples_to_settle) : "",
+                               r.startup.settled_at ? json_number(r.startup.settled_at->seconds()) : "");
+        }
     return out;
 }
 
@@ -188,16 +237,25 @@ int simulate(const RunOptions& o) {
     if (!o.csv.empty()) csv.emplace(o.csv);
 
     std::vector<Outcome> outcomes;
-    std::vector<Picoseconds> periods;
+    std::vector<Picoseconds> host_fed, free_running;
     for (const auto& v : e.variants) {
-        outcomes.push_back({run_variant(e, v, robot, hardware, samples), std::nullopt});
-        periods.push_back(outcomes.back().run.period);
+        outcomes.push_back({{run_variant(e, v, robot, hardware, samples, Feeding::host_fed), std::nullopt},
+                            {run_variant(e, v, robot, hardware, samples, Feeding::free_running), std::nullopt}});
+        host_fed.push_back(outcomes.back().host_fed.run.period);
+        free_running.push_back(outcomes.back().free_running.run.period);
     }
-    const Picoseconds sequential = sequential_baseline(e, periods, robot, hardware, samples);
-    for (auto& oc : outcomes) oc.speedup = speedup(sequential, oc.run.period);
+    // Speedup against the sequential version fed the same way.
+    const Picoseconds host_fed_baseline = sequential_baseline(e, host_fed, robot, hardware, samples, Feeding::host_fed);
+    const Picoseconds free_baseline = sequential_baseline(e, free_running, robot, hardware, samples, Feeding::free_running);
+    for (auto& oc : outcomes) {
+        oc.host_fed.speedup = speedup(host_fed_baseline, oc.host_fed.run.period);
+        oc.free_running.speedup = speedup(free_baseline, oc.free_running.run.period);
+    }
 
     std::vector<std::unique_ptr<OutputFile>> files;
-    for (const auto& oc : outcomes) {
+    // The trace and Gantt chart are those of the host-fed run.
+    for (const auto& outcome : outcomes) {
+        const Measured& oc = outcome.host_fed;
         if (!o.trace.empty()) {
             files.push_back(std::make_unique<OutputFile>(output_path(o.trace, oc.run, outcomes.size())));
             sim::write_chrome_trace(oc.run.recording, files.back()->stream());

@@ -115,10 +115,11 @@ template <class S>
 class Simulation {
 public:
     Simulation(const Experiment& e, const VariantSpec& v, const dyn::Robot& robot, const HardwareSet& hw,
-               std::size_t samples)
+               std::size_t samples, Feeding feeding)
         : experiment_(e),
           variant_(v),
           hw_(hw),
+          feeding_(feeding),
           joints_(robot.joints()),
           samples_(samples),
           startup_(v.variant == Variant::sequential ? 0 : dyn::startup_samples(e.predictor)),
@@ -138,8 +139,8 @@ public:
         if (result.status != sim::RunResult::Status::completed) {
             std::string blocked;
             for (const auto& b : result.blocked) blocked += fmt::format("{}{} (on {})", blocked.empty() ? "" : ", ", b.name, b.waiting_on);
-            throw SimulatedDeadlock(fmt::format("the {} variant deadlocked at {} ps: {}", to_string(variant_.variant),
-                                                result.end_time.count(), blocked));
+            throw SimulatedDeadlock(fmt::format("the {} variant ({}) deadlocked at {} ps: {}", to_string(variant_.variant),
+                                                to_string(feeding_), result.end_time.count(), blocked));
         }
         return measure(result);
     }
@@ -202,6 +203,17 @@ private:
                    : sim::NetworkSpec::Port::transputer_link(node, link);
     }
     std::string node_name(std::size_t node) const { return variant_.platform.node_name(node); }
+    bool free_running() const { return feeding_ == Feeding::free_running; }
+    // Free running, the host's messages stay on the task's transputer: from joint i's source, to
+    // joint i's sink.
+    bool stays_local(MessageKind kind) const {
+        return free_running() && (kind == MessageKind::host_to_forward || kind == MessageKind::backward_to_host);
+    }
+    std::string channel_name(const TaskMessage& m) const {
+        if (stays_local(m.kind) && m.kind == MessageKind::host_to_forward) return fmt::format("source{}->{}", m.to.joint, task_name(m.to));
+        if (stays_local(m.kind)) return fmt::format("{}->sink{}", task_name(m.from), m.from.joint);
+        return fmt::format("{}->{}", task_name(m.from), task_name(m.to));
+    }
 
     void build_channels() {
         const Picoseconds none{-1};
@@ -209,10 +221,15 @@ private:
             auto c = std::make_unique<Logical>();
             c->id = static_cast<std::uint32_t>(logical_.size());
             c->message = mr.message;
-            c->name = fmt::format("{}->{}", task_name(mr.message.from), task_name(mr.message.to));
+            c->name = channel_name(mr.message);
             c->from_node = placement_.node_of_task[task_index(mr.message.from, joints_)];
             c->to_node = placement_.node_of_task[task_index(mr.message.to, joints_)];
             c->route = mr.route;
+            if (stays_local(mr.message.kind)) {
+                if (mr.message.kind == MessageKind::host_to_forward) c->from_node = c->to_node;
+                else c->to_node = c->from_node;
+                c->route = Route{};
+            }
             c->bytes = scalars_of(mr.message.kind) * scalar_bytes();
             c->sent.resize(samples_);
             for (std::size_t t = 0; t < samples_; ++t) c->count += (c->sent[t] = sends(*c, t)) ? 1 : 0;
@@ -504,6 +521,34 @@ private:
         }
     }
 
+    // Free running: joint i's q, q', q'' of every sample from the known trajectory, a table in the
+    // memory of F_i's transputer (reading it is the channel output's copy; the table is filled
+    // before the run), offered as soon as F_i takes the previous one.
+    sim::Process source(std::size_t i) {
+        Logical& to_forward = channel(MessageKind::host_to_forward, TaskId{TaskKind::host_input, 0}, TaskId{TaskKind::forward, i + 1});
+        for (std::size_t t = 0; t < samples_; ++t) {
+            const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
+            const auto joints = dyn::host_messages<S>(state.q, state.qd, state.qdd);
+            if (sample_start_[t] < Picoseconds::zero()) sample_start_[t] = kernel_.now();  // the first source of sample t
+            to_forward.send_start[t] = kernel_.now();
+            Packet<S> p = to_packet<dyn::HostToForward<S>, S>(joints[i]);
+            p.channel = to_forward.id;
+            co_await to_forward.local->out(std::move(p));
+        }
+    }
+
+    // Free running: takes tau_i of every sample on B_i's transputer.
+    sim::Process sink(std::size_t i) {
+        Logical& from_backward = channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0});
+        for (std::size_t t = 0; t < samples_; ++t) {
+            from_backward.receive_start[t] = kernel_.now();
+            const Packet<S> p = co_await from_backward.local->in();
+            from_backward.received[t] = kernel_.now();
+            sample_done_[t] = std::max(sample_done_[t], kernel_.now());  // the last sink of sample t
+            tau_[t][i] = static_cast<double>(from_packet<dyn::BackwardToHost<S>>(p).tau);
+        }
+    }
+
     sim::Precision precision() const {
         return experiment_.precision == Precision::single ? sim::Precision::single_precision : sim::Precision::double_precision;
     }
@@ -519,7 +564,7 @@ private:
 
     void spawn_all() {
         stamps_.assign(2 * joints_, std::vector<TaskStamps>(samples_));
-        sample_start_.assign(samples_, Picoseconds::zero());
+        sample_start_.assign(samples_, free_running() ? Picoseconds{-1} : Picoseconds::zero());
         sample_done_.assign(samples_, Picoseconds::zero());
         tau_.assign(samples_, std::vector<double>(joints_, 0.0));
         // Routing processes first and at high priority: they only move messages and block at once.
@@ -534,13 +579,26 @@ private:
         for (std::size_t i = 0; i < joints_; ++i)
             place(placement_.node_of_task[joints_ + i], backward_process(i), task_name(TaskId{TaskKind::backward, i + 1}),
                   sim::Priority::low);
-        place(placement_.node_of_task[2 * joints_], host_input(), "host_in", sim::Priority::low);
-        place(placement_.node_of_task[2 * joints_ + 1], host_output(), "host_out", sim::Priority::low);
+        if (free_running()) {
+            for (std::size_t i = 0; i < joints_; ++i) {
+                place(placement_.node_of_task[i], source(i), fmt::format("source{}", i + 1), sim::Priority::low);
+                place(placement_.node_of_task[joints_ + i], sink(i), fmt::format("sink{}", i + 1), sim::Priority::low);
+            }
+        } else {
+            place(placement_.node_of_task[2 * joints_], host_input(), "host_in", sim::Priority::low);
+            place(placement_.node_of_task[2 * joints_ + 1], host_output(), "host_out", sim::Priority::low);
+        }
     }
 
     // --- measurement -------------------------------------------------------------------------
 
-    std::size_t window_begin() const { return std::min(samples_ - 2, std::max(startup_ + 1, samples_ / 2)); }
+    // The steady window: samples window_begin() .. window_end() - 1, from the second half of the run
+    // (after the start-up) to before the drain: the last drain_samples samples, in which the input
+    // stops (nothing competes with their messages any more) and the predicted messages of the last
+    // sample are not sent, so their intervals are shorter than the steady ones.
+    static constexpr std::size_t drain_samples = 2;
+    std::size_t window_end() const { return samples_ - drain_samples; }
+    std::size_t window_begin() const { return std::min(window_end() - 1, std::max(startup_ + 1, samples_ / 2)); }
 
     // The fastest steady-window instance of a message's transfer, not counting the time one side
     // waits for the other: from the later of the two starting to the receiver having it; a routed
@@ -586,6 +644,34 @@ private:
         return out;
     }
 
+    // The start-up phase: the first tau, and the first sample from which the intervals between
+    // successive samples' last tau repeat with the cycle the steady window shows (1: constant; a
+    // pipeline whose stages interleave repeats every few samples), each within settle_tolerance
+    // of the period of the one a cycle earlier, up to the drain. A cycle counts when the window
+    // holds at least two of it.
+    Startup startup(Picoseconds period) const {
+        Startup s;
+        s.first_tau = sample_done_[0] - sample_start_[0];
+        const auto interval = [&](std::size_t j) { return sample_done_[j] - sample_done_[j - 1]; };
+        const double tolerance = settle_tolerance * static_cast<double>(period.count());
+        const auto same = [&](std::size_t a, std::size_t b) {
+            return std::abs(static_cast<double>((interval(a) - interval(b)).count())) <= tolerance;
+        };
+        const std::size_t w = window_begin(), last = window_end() - 1;
+        for (std::size_t c = 1; w + 2 * c - 1 <= last; ++c) {
+            bool repeats = true;
+            for (std::size_t j = w + c; j <= last && repeats; ++j) repeats = same(j, j - c);
+            if (!repeats) continue;
+            std::size_t k = w;
+            while (k > 1 && same(k - 1, k - 1 + c)) --k;
+            s.cycle = c;
+            s.samples_to_settle = k;
+            s.settled_at = sample_done_[k - 1] - sample_start_[0];
+            break;
+        }
+        return s;
+    }
+
     VariantRun measure(const sim::RunResult& result) {
         VariantRun r;
         r.variant = variant_.variant;
@@ -598,13 +684,16 @@ private:
         r.processors = used.size();
         const std::size_t w = window_begin();
         r.window_begin = w;
-        const Picoseconds begin = sample_done_[w - 1], end = sample_done_[samples_ - 1];
-        const auto window_samples = static_cast<std::int64_t>(samples_ - w);
+        r.window_end = window_end();
+        const Picoseconds begin = sample_done_[w - 1], end = sample_done_[window_end() - 1];
+        const auto window_samples = static_cast<std::int64_t>(window_end() - w);
         r.period = (end - begin) / window_samples;
         Picoseconds latency_sum;
-        for (std::size_t t = w; t < samples_; ++t) latency_sum += sample_done_[t] - sample_start_[t];
+        for (std::size_t t = w; t < window_end(); ++t) latency_sum += sample_done_[t] - sample_start_[t];
         r.latency = latency_sum / window_samples;
         r.first_sample = sample_done_[0] - sample_start_[0];
+        r.feeding = feeding_;
+        r.startup = startup(r.period);
         r.tau = tau_;
 
         ComponentTimes& ct = r.components;
@@ -663,11 +752,14 @@ private:
         for (std::size_t t = 0; t < task_count(joints_); ++t) task_names.insert(task_name(task_at(t, joints_)));
         Picoseconds formula_compute;
         for (std::size_t t : formula_tasks) formula_compute += compute_time(task_at(t, joints_));
-        Picoseconds task_cpu, other_task_compute, forwarding;
+        Picoseconds task_cpu, other_task_compute, forwarding, io;
         for (const auto& [label, time] : busy_by_label(cpu.track(), sim::Activity::compute, begin, end)) {
             // A task's PAR children are named "<task>.<k>": their channel instructions are the task's.
             if (task_names.contains(label.substr(0, label.find('.')))) {
                 task_cpu += time;
+            } else if (label.starts_with("source") || label.starts_with("sink") || label.find("host_in->") != std::string::npos ||
+                       label.find("->host_out") != std::string::npos) {
+                io += time;
             } else {
                 forwarding += time;
             }
@@ -685,9 +777,10 @@ private:
         const auto per_sample = [&](Picoseconds x) { return x / window_samples; };
         bd.cpu_sharing = other_task_compute;
         bd.forwarding = per_sample(forwarding);
+        bd.io = per_sample(io);
         bd.scheduling = per_sample(scheduling);
         bd.channel_instructions = per_sample(task_cpu) - formula_compute - other_task_compute;
-        const Picoseconds idle = r.period - per_sample(task_cpu) - bd.forwarding - bd.scheduling;
+        const Picoseconds idle = r.period - per_sample(task_cpu) - bd.forwarding - bd.io - bd.scheduling;
         bd.waiting = idle - transfer_term;
 
         for (std::size_t n = 0; n < network_->transputer_count(); ++n) {
@@ -721,6 +814,7 @@ private:
     const Experiment& experiment_;
     const VariantSpec& variant_;
     const HardwareSet& hw_;
+    Feeding feeding_;
     std::size_t joints_;
     std::size_t samples_;
     std::size_t startup_;
@@ -741,11 +835,13 @@ private:
 
 }  // namespace
 
+std::string_view to_string(Feeding feeding) { return feeding == Feeding::host_fed ? "host_fed" : "free_running"; }
+
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
-                       const HardwareSet& hardware, std::size_t samples) {
+                       const HardwareSet& hardware, std::size_t samples, Feeding feeding) {
     if (samples < 4) throw InputError("--samples", "", fmt::format("at least 4 samples are needed to see a steady state, got {}", samples));
-    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples).run();
-    return Simulation<double>(experiment, variant, robot, hardware, samples).run();
+    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples, feeding).run();
+    return Simulation<double>(experiment, variant, robot, hardware, samples, feeding).run();
 }
 
 }  // namespace tsim::topologies

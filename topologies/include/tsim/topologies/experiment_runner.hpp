@@ -37,9 +37,10 @@ public:
 };
 
 // Runs one variant of an experiment for `samples` samples (at least 4: the steady window needs
-// samples after the start-up). Throws InputError for a mapping that does not fit the robot or
-// platform, SimulatedDeadlock if the run deadlocks.
+// samples after the start-up), fed by the host (the paper's scheme) or free running (variant_run.hpp).
+// Throws InputError for a mapping that does not fit the robot or platform, SimulatedDeadlock if
+// the run deadlocks.
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
-                       const HardwareSet& hardware, std::size_t samples);
+                       const HardwareSet& hardware, std::size_t samples, Feeding feeding = Feeding::host_fed);
 
 }  // namespace tsim::topologies

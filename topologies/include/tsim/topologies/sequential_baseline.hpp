@@ -9,14 +9,16 @@
 #include "tsim/sim/time.hpp"
 #include "tsim/topologies/experiment.hpp"
 #include "tsim/topologies/platform_network.hpp"
+#include "tsim/topologies/variant_run.hpp"
 
 namespace tsim::topologies {
 
 // `periods[k]` is the simulated period of `experiment.variants[k]`. The baseline is the period of
 // the experiment's first sequential variant if it has one; otherwise the sequential version is
-// simulated for `samples` samples on one T805 of the first variant's platform.
+// simulated for `samples` samples on one T805 of the first variant's platform, fed as `periods` were.
 sim::Picoseconds sequential_baseline(const Experiment& experiment, std::span<const sim::Picoseconds> periods,
-                                     const dynamics::Robot& robot, const HardwareSet& hardware, std::size_t samples);
+                                     const dynamics::Robot& robot, const HardwareSet& hardware, std::size_t samples,
+                                     Feeding feeding = Feeding::host_fed);
 
 // baseline / period: how many times faster than the sequential version a variant runs.
 double speedup(sim::Picoseconds baseline, sim::Picoseconds period);

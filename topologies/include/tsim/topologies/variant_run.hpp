@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tsim/sim/recorder.hpp"
@@ -34,6 +35,7 @@ struct Breakdown {
     sim::Picoseconds cpu_sharing;          // compute of tasks the formula does not count on that CPU
     sim::Picoseconds channel_instructions; // the tasks' in/out/par/alt instructions and link set-up
     sim::Picoseconds forwarding;           // routing processes (multiplexers, forwarders, buffers)
+    sim::Picoseconds io;                   // input/output: buffers of host messages, sources and sinks
     sim::Picoseconds scheduling;           // context switches
     sim::Picoseconds waiting;              // idle CPU beyond the formula's transfer term
 };
@@ -45,15 +47,39 @@ struct UnitUse {
     double utilisation = 0;
 };
 
+// How the samples enter and leave the network. host_fed is the paper's scheme: the host sends each
+// sample's q, q', q'' over its link adapter and collects tau. free_running models the network's own
+// steady state without the host: the known trajectory is a table in each F_i transputer's memory,
+// read by a source process that offers joint i's sample over an internal channel, and a sink process
+// on B_i's transputer takes tau_i; no byte crosses the host link.
+enum class Feeding { host_fed, free_running };
+std::string_view to_string(Feeding feeding);
+
+// Start-up, the phase in which the pipelines fill: the time from the first q leaving its source to
+// the first sample's last tau arriving, and how many samples pass before the intervals between
+// successive samples' last tau repeat, with a cycle of `cycle` samples, each within
+// settle_tolerance of the period of the one a cycle earlier (nullopt: no cycle the steady window
+// holds twice), with the time from the first q that happens.
+inline constexpr double settle_tolerance = 0.01;
+struct Startup {
+    sim::Picoseconds first_tau;
+    std::optional<std::size_t> samples_to_settle;
+    std::optional<std::size_t> cycle;
+    std::optional<sim::Picoseconds> settled_at;
+};
+
 struct VariantRun {
     Variant variant = Variant::sequential;
+    Feeding feeding = Feeding::host_fed;
     std::string platform;
     std::size_t processors = 0;  // processors that run at least one F or B task
     std::size_t samples = 0;
     std::size_t window_begin = 0;  // first sample of the steady window
+    std::size_t window_end = 0;    // one past its last (the last samples are the drain)
     sim::Picoseconds period;       // steady state, per sample
-    sim::Picoseconds latency;      // host starting sample t's q messages -> its last tau arriving
+    sim::Picoseconds latency;      // the first q of sample t leaving the host (or a source) -> its last tau arriving
     sim::Picoseconds first_sample; // the same for sample 0 (start-up: the pipelines are empty)
+    Startup startup;
     sim::Picoseconds end_time;
     std::uint64_t events = 0;
     ComponentTimes components;
