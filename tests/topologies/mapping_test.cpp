@@ -137,3 +137,11 @@ TEST_CASE("a mapping onto a processor no link reaches is an impossible route", "
           "m.json: /tasks/1/processor: no route from a.T0 (F1) to b.T0 (B1) over the platform's wires, cables and C004 "
           "connections");
 }
+
+TEST_CASE("a mapping is single-buffered unless it asks for double buffering", "[mapping]") {
+    CHECK(mapping_of(R"({"generate": "prediction"})").buffering == Buffering::single);
+    CHECK(mapping_of(R"({"generate": "prediction", "buffering": "single"})").buffering == Buffering::single);
+    CHECK(mapping_of(R"({"generate": "prediction", "buffering": "double"})").buffering == Buffering::double_);
+    CHECK(mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0"}], "buffering": "double"})").buffering ==
+          Buffering::double_);
+}

@@ -260,3 +260,68 @@ TEST_CASE("the start-up is a property of the run's beginning: a longer run finds
         }
     }
 }
+
+namespace {
+
+// The prediction and modified versions, each single- and double-buffered (as
+// configs/experiments/fast9_puma560_buffering.json).
+nlohmann::json buffering_variants() {
+    const auto mapping = [](const char* variant, const char* buffering) {
+        return nlohmann::json{{"generate", variant}, {"buffering", buffering}};
+    };
+    return {{"variants",
+             {{{"variant", "prediction"}, {"platform", "../boards/fast9x2.json"}, {"mapping", mapping("prediction", "single")}},
+              {{"variant", "prediction"}, {"platform", "../boards/fast9x2.json"}, {"mapping", mapping("prediction", "double")}},
+              {{"variant", "modified"}, {"mapping", mapping("modified", "single")}},
+              {{"variant", "modified"}, {"mapping", mapping("modified", "double")}}}}};
+}
+
+}  // namespace
+
+TEST_CASE("double-buffered, the period is never below max(compute, transfer); single-buffered, never below the sum", "[runner]") {
+    for (const int speed : {20, 10, 5}) {
+        for (const Feeding feeding : feedings) {
+            nlohmann::json changes = buffering_variants();
+            changes["link_speed_mbit_s"] = speed;
+            const Runs r = run_all(changes, 12, feeding);
+            for (const auto& run : r.runs) {
+                INFO(speed << " Mbit/s " << to_string(feeding) << " " << to_string(run.variant) << " " << to_string(run.buffering));
+                CHECK(run.period >= run.formula);
+                CHECK(run.formula <= run.paper_formula);
+                if (run.buffering == Buffering::single) CHECK(run.formula == run.paper_formula);
+                if (run.variant == Variant::prediction && run.buffering == Buffering::double_) {
+                    // The formula is max(t(F_i), t(F_i -> F_{i+1})) at the slowest i.
+                    const std::size_t i = run.formula_joint - 1;
+                    CHECK(run.formula == std::max(run.components.forward[i], *run.components.forward_to_forward[i]));
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("when transfers are as long as the compute, double buffering takes the period below the paper's sum", "[runner]") {
+    // At 5 Mbit/s, free running, the prediction version's t(F_i -> F_{i+1}) exceeds t(F_i): the
+    // synchronous channel pays both, the double-buffered one overlaps them.
+    nlohmann::json changes = buffering_variants();
+    changes["link_speed_mbit_s"] = 5;
+    const Runs r = run_all(changes, 16, Feeding::free_running);
+    const VariantRun& single = r.runs[0];
+    const VariantRun& overlapped = r.runs[1];
+    REQUIRE(single.buffering == Buffering::single);
+    REQUIRE(overlapped.buffering == Buffering::double_);
+    CHECK(single.period >= single.paper_formula);
+    CHECK(overlapped.period < single.paper_formula);
+    CHECK(overlapped.period < single.period);
+}
+
+TEST_CASE("double buffering changes when messages travel, not what the host receives", "[runner]") {
+    const std::size_t samples = 8;
+    for (const Feeding feeding : feedings) {
+        const Runs r = run_all(buffering_variants(), samples, feeding);
+        for (const auto& run : r.runs) {
+            INFO(to_string(run.variant) << " " << to_string(run.buffering) << " " << to_string(feeding));
+            const auto want = reference_torques<float>(r, run.variant, samples);
+            for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
+        }
+    }
+}

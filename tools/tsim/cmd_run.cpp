@@ -51,13 +51,21 @@ std::string json_number(double v) { return fmt::format("{:.9g}", v); }
 std::string json_time(const std::optional<Picoseconds>& p) { return p ? json_number(p->seconds()) : "null"; }
 std::string us(Picoseconds p) { return fmt::format("{:.2f}", static_cast<double>(p.count()) / 1e6); }
 std::string us(const std::optional<Picoseconds>& p) { return p ? us(*p) : std::string("-"); }
+// The variant's name, with " double" when its mapping is double-buffered.
+std::string label(const VariantRun& r) {
+    return std::string(to_string(r.variant)) + (r.buffering == Buffering::double_ ? " double" : "");
+}
+// The same as a file name part.
+std::string file_label(const VariantRun& r) {
+    return std::string(to_string(r.variant)) + (r.buffering == Buffering::double_ ? "-double" : "");
+}
 double ratio(const VariantRun& r) { return static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count()); }
 
 // FILE for one variant, FILE with ".VARIANT" before its extension when there are several.
 std::string output_path(const std::string& path, const VariantRun& r, std::size_t variants) {
     if (variants == 1) return path;
     const std::filesystem::path p(path);
-    return (p.parent_path() / (p.stem().string() + "." + std::string(to_string(r.variant)) + p.extension().string())).string();
+    return (p.parent_path() / (p.stem().string() + "." + file_label(r) + p.extension().string())).string();
 }
 
 std::string times_json(const std::vector<std::optional<Picoseconds>>& v) {
@@ -91,7 +99,7 @@ std::string run_json(const Measured& m) {
     for (std::size_t i = 0; i < r.tau.back().size(); ++i) tau += fmt::format("{}{:.17g}", i ? ", " : "", r.tau.back()[i]);
     const auto speedup = m.speedup;
     return fmt::format(
-        "\"feeding\": \"{}\", \"period_s\": {}, \"formula_s\": {}, "
+        "\"feeding\": \"{}\", \"period_s\": {}, \"formula_s\": {}, \"paper_formula_s\": {}, "
         "\"ratio\": {}, \"formula_joint\": {}, \"latency_s\": {}, \"first_sample_s\": {}, \"startup\": {}, \"speedup\": {}, "
         "\"efficiency\": {}, \"steady_window\": [{}, {}], \"simulated_s\": {}, \"events\": {}, "
         "\"components\": {{\"forward_s\": {}, \"backward_s\": {}, \"forward_to_forward_s\": {}, "
@@ -100,7 +108,8 @@ std::string run_json(const Measured& m) {
         "\"breakdown\": {{\"processor\": \"{}\", \"cpu_sharing_s\": {}, \"channel_instructions_s\": {}, "
         "\"forwarding_s\": {}, \"io_s\": {}, \"scheduling_s\": {}, \"waiting_s\": {}}}, "
         "\"cpu_utilisation\": {}, \"link_utilisation\": {}, \"tau\": [{}]",
-        to_string(r.feeding), json_number(seconds(r.period)), json_number(seconds(r.formula)), json_number(ratio(r)),
+        to_string(r.feeding), json_number(seconds(r.period)), json_number(seconds(r.formula)),
+        json_number(seconds(r.paper_formula)), json_number(ratio(r)),
         r.formula_joint, json_number(seconds(r.latency)), json_number(seconds(r.first_sample)), startup_json(r.startup),
         speedup ? json_number(*speedup) : "null",
         speedup ? json_number(*speedup / static_cast<double>(r.processors)) : "null", r.window_begin, r.window_end - 1,
@@ -119,19 +128,20 @@ std::string report_json(const Experiment& e, const std::vector<Outcome>& outcome
                                   to_string(e.precision), dynamics::name_of(e.predictor));
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
         const VariantRun& r = outcomes[k].host_fed.run;
-        out += fmt::format("{}{{\"variant\": \"{}\", \"platform\": \"{}\", \"processors\": {}, {}, \"host_io_s\": {}, "
-                           "\"free_running\": {{{}}}}}",
-                           k ? ", " : "", to_string(r.variant), r.platform, r.processors, run_json(outcomes[k].host_fed),
+        out += fmt::format("{}{{\"variant\": \"{}\", \"buffering\": \"{}\", \"platform\": \"{}\", \"processors\": {}, {}, "
+                           "\"host_io_s\": {}, \"free_running\": {{{}}}}}",
+                           k ? ", " : "", to_string(r.variant), to_string(r.buffering), r.platform, r.processors,
+                           run_json(outcomes[k].host_fed),
                            json_number(seconds(r.period - outcomes[k].free_running.run.period)),
                            run_json(outcomes[k].free_running));
     }
     return out + "]}\n";
 }
 
-std::string formula_text(Variant v) {
+std::string formula_text(Variant v, Buffering b) {
     switch (v) {
         case Variant::sequential: return "sum over i of t(F_i)+t(B_i)";
-        case Variant::prediction: return "t(F_i)+t(F_i->F_i+1)";
+        case Variant::prediction: return b == Buffering::double_ ? "max(t(F_i), t(F_i->F_i+1))" : "t(F_i)+t(F_i->F_i+1)";
         case Variant::modified: return "t(F_i)+t(B_i)";
     }
     return "";
@@ -143,13 +153,13 @@ std::string startup_text(const Startup& s) {
 }
 
 std::string summary_rows(const std::vector<Outcome>& outcomes, Measured Outcome::*feeding) {
-    std::string out = fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", "variant",
+    std::string out = fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", "variant",
                                   "procs", "period", "formula", "ratio", "latency", "1st tau", "settle", "settled at",
                                   "speedup", "effic.", "platform");
     for (const auto& outcome : outcomes) {
         const Measured& o = outcome.*feeding;
         const VariantRun& r = o.run;
-        out += fmt::format("{:<11} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", to_string(r.variant),
+        out += fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", label(r),
                            r.processors, us(r.period), us(r.formula), ratio(r), us(r.latency), us(r.startup.first_tau),
                            startup_text(r.startup), us(r.startup.settled_at),
                            o.speedup ? fmt::format("{:.2f}", *o.speedup) : "-",
@@ -163,8 +173,9 @@ std::string details(const Measured& o) {
     const VariantRun& r = o.run;
     const ComponentTimes& c = r.components;
     const Breakdown& b = r.breakdown;
-    std::string out = fmt::format("\n{}, {} (steady window: samples {}..{}; formula {} at i = {})\n", to_string(r.variant),
-                                  to_string(r.feeding), r.window_begin, r.window_end - 1, formula_text(r.variant), r.formula_joint);
+    std::string out = fmt::format("\n{}, {} (steady window: samples {}..{}; formula {} at i = {})\n", label(r),
+                                  to_string(r.feeding), r.window_begin, r.window_end - 1, formula_text(r.variant, r.buffering),
+                                  r.formula_joint);
     out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "i", "t(F_i)", "t(B_i)", "F->F+1", "F->B",
                        "B+1->B", "F+1->B", r.feeding == Feeding::host_fed ? "host->F" : "src->F",
                        r.feeding == Feeding::host_fed ? "B->host" : "B->sink");
@@ -197,7 +208,7 @@ std::string report_table(const Experiment& e, const std::vector<Outcome>& outcom
     out += summary_rows(outcomes, &Outcome::free_running);
     out += "\nhost I/O (host-fed period - free-running period):";
     for (const auto& o : outcomes)
-        out += fmt::format(" {} {}", to_string(o.host_fed.run.variant), us(o.host_fed.run.period - o.free_running.run.period));
+        out += fmt::format(" {} {}", label(o.host_fed.run), us(o.host_fed.run.period - o.free_running.run.period));
     out += "\n";
     for (const auto& o : outcomes) out += details(o.host_fed) + details(o.free_running);
     return out;
@@ -205,17 +216,17 @@ std::string report_table(const Experiment& e, const std::vector<Outcome>& outcom
 
 std::string report_csv(const std::vector<Outcome>& outcomes) {
     std::string out = "variant,platform,processors,period_s,formula_s,ratio,latency_s,first_sample_s,speedup,efficiency,"
-                      "feeding,samples_to_settle,settled_s\n";
+                      "feeding,samples_to_settle,settled_s,buffering\n";
     for (const auto& outcome : outcomes)
         for (const Measured* o : {&outcome.host_fed, &outcome.free_running}) {
             const VariantRun& r = o->run;
-            out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", to_string(r.variant), r.platform, r.processors,
+            out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", to_string(r.variant), r.platform, r.processors,
                                json_number(seconds(r.period)), json_number(seconds(r.formula)), json_number(ratio(r)),
                                json_number(seconds(r.latency)), json_number(seconds(r.first_sample)),
                                o->speedup ? json_number(*o->speedup) : "",
                                o->speedup ? json_number(*o->speedup / static_cast<double>(r.processors)) : "", to_string(r.feeding),
                                r.startup.samples_to_settle ? std::to_string(*r.startup.samples_to_settle) : "",
-                               r.startup.settled_at ? json_number(r.startup.settled_at->seconds()) : "");
+                               r.startup.settled_at ? json_number(r.startup.settled_at->seconds()) : "", to_string(r.buffering));
         }
     return out;
 }
@@ -262,7 +273,7 @@ int simulate(const RunOptions& o) {
         }
         if (!o.gantt.empty()) {
             files.push_back(std::make_unique<OutputFile>(output_path(o.gantt, oc.run, outcomes.size())));
-            files.back()->stream() << gantt_svg(oc.run.recording, fmt::format("{}: {} on {}", e.name, to_string(oc.run.variant), oc.run.platform));
+            files.back()->stream() << gantt_svg(oc.run.recording, fmt::format("{}: {} on {}", e.name, label(oc.run), oc.run.platform));
         }
     }
     if (csv) csv->stream() << report_csv(outcomes);

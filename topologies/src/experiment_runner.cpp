@@ -24,6 +24,7 @@
 #include "tsim/sim/network.hpp"
 #include "tsim/sim/par.hpp"
 #include "tsim/sim/signal.hpp"
+#include "tsim/sim/task.hpp"
 #include "tsim/topologies/link_graph.hpp"
 #include "tsim/topologies/trajectory_file.hpp"
 
@@ -166,6 +167,19 @@ private:
         // A message the receiver uses one sample late is taken by a buffer on the receiving node as
         // soon as it comes (the paper: no task waits for its neighbour), not by the task itself.
         bool latched = false;
+        // Taken by a buffer on the receiving node as soon as it arrives (latched, or double
+        // buffered).
+        bool early = false;
+        // A routed message's sender goes on when that buffer has it (latched, single-buffered),
+        // otherwise when the buffer is free again, i.e. the task has it. Double-buffered, the
+        // sender's outbox waits for the latter: a credit for the one slot at the destination. Were
+        // it acknowledged on arrival, a sender running ahead could put a message on a shared link
+        // that the destination cannot take yet, and every message behind it on that link would
+        // wait (head-of-line blocking; the prediction version deadlocked so).
+        bool ack_on_arrival = false;
+        // Double buffering: the sending task hands the message to this buffer on its own node, which
+        // transmits it.
+        std::unique_ptr<sim::Channel<Packet<S>>> outbox;
         // Per sample of the message: the sender starts, the receiver starts, the message reaches
         // the destination's buffer (routed only), the receiver has it.
         // For a buffered message also: the buffer is ready for it.
@@ -204,6 +218,7 @@ private:
     }
     std::string node_name(std::size_t node) const { return variant_.platform.node_name(node); }
     bool free_running() const { return feeding_ == Feeding::free_running; }
+    bool double_buffered() const { return variant_.mapping.buffering == Buffering::double_; }
     // Free running, the host's messages stay on the task's transputer: from joint i's source, to
     // joint i's sink.
     bool stays_local(MessageKind kind) const {
@@ -268,7 +283,14 @@ private:
                 c.arrived = std::make_unique<sim::Channel<Packet<S>>>(c.name + " arrived", c.bytes);
                 c.delivered = std::make_unique<sim::Signal>(c.name + " delivered");
             }
-            if (c.latched || c.mode == Logical::Mode::routed)
+            // Double buffering puts a buffer at both ends of every transfer between nodes; the host's
+            // input has no CPU to free, so it keeps sending itself.
+            const bool buffered = double_buffered() && !c.route.hops.empty();
+            c.early = c.latched || buffered;
+            c.ack_on_arrival = c.latched && !double_buffered();
+            if (buffered && c.message.kind != MessageKind::host_to_forward)
+                c.outbox = std::make_unique<sim::Channel<Packet<S>>>(c.name + " outbox", c.bytes);
+            if (c.early || c.mode == Logical::Mode::routed)
                 c.to_task = std::make_unique<sim::Channel<Packet<S>>>(c.name + " buffered", c.bytes);
         }
     }
@@ -295,8 +317,24 @@ private:
     // --- processes ---------------------------------------------------------------------------
 
     sim::Process send(Logical& c, Packet<S> p, std::size_t t) {
-        c.send_start[t] = kernel_.now();
         p.channel = c.id;
+        if (c.outbox) {
+            co_await c.outbox->out(std::move(p));  // double buffering: the outbox transmits it
+        } else {
+            co_await transmit(c, std::move(p), t);
+        }
+    }
+
+    // Double buffering: the sender's buffer, which transmits what its task hands it, one at a time.
+    sim::Process outbox(Logical& c) {
+        for (std::size_t k = 0; k < c.count; ++k) {
+            Packet<S> p = co_await c.outbox->in();
+            co_await transmit(c, std::move(p), sample_of(c, k));
+        }
+    }
+
+    sim::Task<> transmit(Logical& c, Packet<S> p, std::size_t t) {
+        c.send_start[t] = kernel_.now();
         switch (c.mode) {
             case Logical::Mode::local: co_await c.local->out(std::move(p)); break;
             case Logical::Mode::direct: co_await c.direct->out(std::move(p)); break;
@@ -364,9 +402,9 @@ private:
                 case Logical::Mode::routed: p = co_await c.arrived->in(); break;
             }
             c.arrived_at[t] = kernel_.now();
-            if (c.latched && c.delivered) c.delivered->fire();
+            if (c.ack_on_arrival && c.delivered) c.delivered->fire();
             co_await c.to_task->out(std::move(p));
-            if (!c.latched && c.delivered) c.delivered->fire();
+            if (!c.ack_on_arrival && c.delivered) c.delivered->fire();
         }
     }
 
@@ -572,8 +610,10 @@ private:
             place(d->from, multiplexer(*d), "mux " + d->name, sim::Priority::high);
             place(d->to, demultiplexer(*d), "demux " + d->name, sim::Priority::high);
         }
-        for (auto& c : logical_)
+        for (auto& c : logical_) {
             if (c->to_task) place(c->to_node, buffer(*c), "buffer " + c->name, sim::Priority::high);
+            if (c->outbox) place(c->from_node, outbox(*c), "outbox " + c->name, sim::Priority::high);
+        }
         for (std::size_t i = 0; i < joints_; ++i)
             place(placement_.node_of_task[i], forward_process(i), task_name(TaskId{TaskKind::forward, i + 1}), sim::Priority::low);
         for (std::size_t i = 0; i < joints_; ++i)
@@ -607,9 +647,9 @@ private:
         const Logical& c = channel(kind, from, to);
         std::optional<Picoseconds> best;
         for (std::size_t t = window_begin(); t < samples_; ++t) {
-            if (!c.sent[t] || (c.latched ? c.arrived_at[t] : c.received[t]) < Picoseconds::zero()) continue;
+            if (!c.sent[t] || (c.early ? c.arrived_at[t] : c.received[t]) < Picoseconds::zero()) continue;
             Picoseconds d;
-            if (c.latched) {
+            if (c.early) {
                 d = c.arrived_at[t] - std::max(c.send_start[t], c.buffer_ready[t]);
             } else if (c.mode == Logical::Mode::routed) {
                 d = (c.arrived_at[t] - c.send_start[t]) + (c.received[t] - std::max(c.arrived_at[t], c.receive_start[t]));
@@ -693,6 +733,7 @@ private:
         r.latency = latency_sum / window_samples;
         r.first_sample = sample_done_[0] - sample_start_[0];
         r.feeding = feeding_;
+        r.buffering = variant_.mapping.buffering;
         r.startup = startup(r.period);
         r.tau = tau_;
 
@@ -723,11 +764,14 @@ private:
             case Variant::prediction:
                 for (std::size_t i = 0; i < joints_; ++i) {
                     const Picoseconds ff = ct.forward_to_forward[i].value_or(Picoseconds::zero());
-                    if (ct.forward[i] + ff > r.formula || r.formula_joint == 0) {
-                        r.formula = ct.forward[i] + ff;
+                    // Double-buffered, the transfer overlaps the compute: only what exceeds it counts.
+                    const Picoseconds transfer = double_buffered() ? std::max(ff - ct.forward[i], Picoseconds::zero()) : ff;
+                    if (ct.forward[i] + transfer > r.formula || r.formula_joint == 0) {
+                        r.formula = ct.forward[i] + transfer;
                         r.formula_joint = i + 1;
-                        transfer_term = ff;
+                        transfer_term = transfer;
                     }
+                    r.paper_formula = std::max(r.paper_formula, ct.forward[i] + ff);
                 }
                 formula_tasks.push_back(r.formula_joint - 1);
                 break;
@@ -741,6 +785,8 @@ private:
                 formula_tasks = {r.formula_joint - 1, joints_ + r.formula_joint - 1};
                 break;
         }
+
+        if (variant_.variant != Variant::prediction) r.paper_formula = r.formula;
 
         // The difference, on the processor of the formula's slowest task, per steady sample.
         const std::size_t critical = placement_.node_of_task[formula_tasks.front()];

@@ -15,6 +15,8 @@ std::string_view to_string(Variant variant) {
     return "?";
 }
 
+std::string_view to_string(Buffering buffering) { return buffering == Buffering::single ? "single" : "double"; }
+
 std::optional<Variant> parse_variant(std::string_view name) {
     for (const Variant v : {Variant::sequential, Variant::prediction, Variant::modified})
         if (to_string(v) == name) return v;
@@ -39,6 +41,13 @@ MappingSpec read_mapping(const JsonReader& r) {
         throw kind->error(fmt::format("expected \"mapping\", got \"{}\"", kind->as_string()));
     const auto generate = r.find("generate");
     const auto tasks = r.find("tasks");
+    if (auto buffering = r.find("buffering")) {
+        if (buffering->as_string() == "double") {
+            spec.buffering = Buffering::double_;
+        } else if (buffering->as_string() != "single") {
+            throw buffering->error(fmt::format("expected \"single\" or \"double\", got \"{}\"", buffering->as_string()));
+        }
+    }
     if (generate.has_value() == tasks.has_value())
         throw r.error("a mapping has either \"generate\" (sequential, prediction, modified) or \"tasks\"");
     if (generate) {

@@ -24,6 +24,15 @@ namespace tsim::topologies {
 enum class Variant { sequential, prediction, modified };
 std::string_view to_string(Variant variant);
 std::optional<Variant> parse_variant(std::string_view name);
+// How a task's messages to other transputers travel (a mapping's "buffering"). single: occam's
+// synchronous channel, the sending task waits until the transfer is done (the paper's scheme).
+// double: double-buffered, the task hands each such message to a buffer process on its own
+// transputer (an internal copy) and goes on computing while the link engines send it; a buffer
+// process on the receiving transputer takes it as soon as it arrives. The link engine is then the
+// only resource a transfer holds, so the period can fall from compute + transfer to their max.
+enum class Buffering { single, double_ };
+std::string_view to_string(Buffering buffering);
+
 // How many processors the generated mapping of a variant uses for an N-joint arm.
 std::size_t processors_needed(Variant variant, std::size_t joints);
 
@@ -38,6 +47,7 @@ struct MappingSpec {
     std::optional<Variant> generate;
     bool fold = false;
     std::vector<MappingEntry> entries;
+    Buffering buffering = Buffering::single;
 };
 
 // Reads a mapping (a file of kind "mapping" or an inline object): either "generate" or "tasks";

@@ -71,6 +71,7 @@ struct Startup {
 struct VariantRun {
     Variant variant = Variant::sequential;
     Feeding feeding = Feeding::host_fed;
+    Buffering buffering = Buffering::single;
     std::string platform;
     std::size_t processors = 0;  // processors that run at least one F or B task
     std::size_t samples = 0;
@@ -83,7 +84,12 @@ struct VariantRun {
     sim::Picoseconds end_time;
     std::uint64_t events = 0;
     ComponentTimes components;
+    // The formula the period is held against: the paper's for the variant, single-buffered; with
+    // double buffering the prediction version's transfer overlaps the compute, so its
+    // t(F_i) + t(F_i -> F_{i+1}) becomes max(t(F_i), t(F_i -> F_{i+1})) (the other versions' formulas
+    // have no transfer term). paper_formula is always the paper's sum.
     sim::Picoseconds formula;
+    sim::Picoseconds paper_formula;
     std::size_t formula_joint = 0;  // the slowest i (1-based)
     Breakdown breakdown;
     std::vector<UnitUse> cpus;
