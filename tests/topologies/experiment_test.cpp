@@ -16,13 +16,16 @@ namespace {
 namespace fs = std::filesystem;
 
 // A scratch directory with stand-in hardware files (their content is sim/'s business; here only
-// the override mechanics matter) and an experiment file written from `experiment`.
+// the override mechanics matter), stand-in robot and trajectory files (read_experiment only checks
+// that they can be opened; the runner reads them) and an experiment file written from `experiment`.
 struct Scratch {
     fs::path dir;
     explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("tsim_topologies_" + name)) {
         fs::remove_all(dir);
         fs::create_directories(dir);
         for (const char* part : {"cpu", "link", "c004", "host"}) write(std::string(part) + ".json", R"({"clock_mhz": 25, "nested": {"x": 1}})");
+        write("robot.json", "{}");
+        write("trajectory.json", "{}");
     }
     ~Scratch() { fs::remove_all(dir); }
     std::string write(const std::string& name, const std::string& text) const {
@@ -82,6 +85,23 @@ TEST_CASE("hardware overrides replace existing values and reject unknown ones", 
     CHECK(error_of([&] { read_text(s, j); }).find("e.json: /overrides/cpu/clock_mhz_typo: ") != std::string::npos);
     j["overrides"] = {{"cpu", {{"clock_mhz", "fast"}}}};
     CHECK(error_of([&] { read_text(s, j); }).find("/overrides/cpu/clock_mhz: the value it overrides") != std::string::npos);
+}
+
+TEST_CASE("a file an experiment names but that cannot be opened is an error at the naming field", "[experiment]") {
+    Scratch s("missing");
+    auto j = base_experiment();
+    j["robot"] = "no_robot.json";
+    CHECK(error_of([&] { read_text(s, j); }).find("e.json: /robot: names " + (s.dir / "no_robot.json").string() + ", which does not exist") !=
+          std::string::npos);
+    j = base_experiment();
+    j["trajectory"] = ".";
+    CHECK(error_of([&] { read_text(s, j); }).find("e.json: /trajectory: names") != std::string::npos);
+    j = base_experiment();
+    j["hardware"]["host"] = "no_host.json";
+    CHECK(error_of([&] { read_text(s, j); }).find("e.json: /hardware/host: names") != std::string::npos);
+    j = base_experiment();
+    j.erase("hardware");  // the defaults, ../hardware/*.json, are not beside a scratch experiment
+    CHECK(error_of([&] { read_text(s, j); }).find("e.json: (document): the default cpu hardware file") != std::string::npos);
 }
 
 TEST_CASE("an experiment link speed sets every connection of every platform", "[experiment]") {

@@ -22,6 +22,7 @@ template <class Read>
 auto read_file_or_inline(const JsonReader& r, const std::string& file, Read read) {
     if (r.is_object()) return read(r, file);
     const std::string path = relative_to(file, r.as_string());
+    r.require_readable_file(path);
     const auto json = load_json_file(path);
     return read(JsonReader(json, path), path);
 }
@@ -70,6 +71,7 @@ Experiment read_experiment(const nlohmann::json& document, const std::string& fi
 
     const JsonReader robot = r.at("robot");
     exp.robot_path = relative_to(file, robot.as_string());
+    robot.require_readable_file(exp.robot_path);
     exp.robot_where = Location::of(robot);
 
     const auto default_platform = r.find("platform");
@@ -117,7 +119,9 @@ Experiment read_experiment(const nlohmann::json& document, const std::string& fi
         exp.variants.push_back(std::move(spec));
     }
 
-    exp.trajectory_path = relative_to(file, r.string("trajectory"));
+    const JsonReader trajectory = r.at("trajectory");
+    exp.trajectory_path = relative_to(file, trajectory.as_string());
+    trajectory.require_readable_file(exp.trajectory_path);
     const JsonReader dt = r.at("dt_s");
     exp.dt_s = dt.as_number();
     if (exp.dt_s <= 0) throw dt.error("must be > 0");
@@ -159,8 +163,17 @@ Experiment read_experiment(const nlohmann::json& document, const std::string& fi
     for (const std::string_view part : hardware_parts) {
         const std::string key(part);
         std::string path = relative_to(file, fmt::format("../hardware/{}.json", part == "cpu" ? "t805" : key));
-        if (hardware)
-            if (auto given = hardware->find(key)) path = relative_to(file, given->as_string());
+        const auto given = hardware ? hardware->find(key) : std::nullopt;
+        if (given) {
+            path = relative_to(file, given->as_string());
+            given->require_readable_file(path);
+        } else {
+            // The default file, next to the shipped experiments; elsewhere it has to be named.
+            std::error_code ec;
+            if (!fs::is_regular_file(path, ec))
+                throw r.error(fmt::format("the default {} hardware file {} does not exist; name one with \"hardware\": {{\"{}\": FILE}}",
+                                          key, path, key));
+        }
         exp.hardware.emplace(key, HardwarePart{path, load_json_file(path)});
     }
     if (hardware) hardware->finish();

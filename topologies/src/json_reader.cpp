@@ -43,6 +43,13 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
 
 }  // namespace
 
+void JsonReader::require_readable_file(const std::string& path) const {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw error(fmt::format("names {}, which is a directory, not a file", path));
+    if (!std::filesystem::exists(path, ec)) throw error(fmt::format("names {}, which does not exist", path));
+    if (!std::ifstream(path, std::ios::binary)) throw error(fmt::format("names {}, which cannot be opened for reading", path));
+}
+
 json load_json_file(const std::string& path) {
     // A directory opens as a stream that reads nothing, which would pass for an empty file.
     std::error_code ec;

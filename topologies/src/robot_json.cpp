@@ -12,8 +12,27 @@ namespace tsim::topologies {
 
 namespace {
 
+// Every number of a robot file is in SI units and at most 1e6 in magnitude: no arm has a link of
+// a thousand tonnes or a thousand kilometres, and far larger values (1e308 kg is valid JSON)
+// overflow the recursion to inf or NaN torques, in float mode from about 1e19 already (products of
+// a mass, two lengths and two rates against FLT_MAX 3.4e38).
+constexpr double largest_magnitude = 1e6;
+
+double bounded(const JsonReader& r) {
+    const double x = r.as_number();
+    if (std::abs(x) > largest_magnitude)
+        throw r.error(fmt::format("{} is too large: robot values are SI units of at most {:g} in magnitude", x, largest_magnitude));
+    return x;
+}
+
+std::vector<double> bounded_numbers(const JsonReader& r, std::size_t count) {
+    std::vector<double> v;
+    for (const JsonReader& x : r.as_array(count)) v.push_back(bounded(x));
+    return v;
+}
+
 Eigen::Vector3d vector3(const JsonReader& r) {
-    const std::vector<double> v = r.as_numbers(3);
+    const std::vector<double> v = bounded_numbers(r, 3);
     return {v[0], v[1], v[2]};
 }
 
@@ -28,7 +47,7 @@ Eigen::Matrix3d inertia(const JsonReader& r) {
     const std::vector<JsonReader> rows = r.as_array(3);
     Eigen::Matrix3d m;
     for (int i = 0; i < 3; ++i) {
-        const std::vector<double> row = rows[i].as_numbers(3);
+        const std::vector<double> row = bounded_numbers(rows[i], 3);
         for (int j = 0; j < 3; ++j) m(i, j) = row[j];
     }
     const double scale = m.cwiseAbs().maxCoeff();
@@ -55,9 +74,9 @@ dynamics::Link link(const JsonReader& r) {
     } else {
         throw joint.error(fmt::format("must be \"revolute\" or \"prismatic\", got \"{}\"", kind));
     }
-    l.dh = {r.number("a"), r.number("alpha"), r.number("d"), r.number("theta")};
+    l.dh = {bounded(r.at("a")), bounded(r.at("alpha")), bounded(r.at("d")), bounded(r.at("theta"))};
     const JsonReader mass = r.at("mass");
-    l.mass = mass.as_number();
+    l.mass = bounded(mass);
     if (l.mass < 0) throw mass.error(fmt::format("must be >= 0, got {}", l.mass));
     l.com = vector3(r.at("com"));
     l.inertia = inertia(r.at("inertia"));

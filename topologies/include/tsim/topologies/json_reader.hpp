@@ -65,6 +65,12 @@ public:
     // Throws on the first member that was neither read nor allowed.
     void finish() const;
 
+    // Checks that `path`, a file this value names (already resolved against the reader's file),
+    // can be opened for reading: a missing file, a directory or a file without read permission
+    // is an error at this value, so the user is told which field of which file names it. Errors
+    // inside the named file are that file's own (with their own pointers).
+    void require_readable_file(const std::string& path) const;
+
     // Shorthands.
     double number(std::string_view key) const { return at(key).as_number(); }
     std::string string(std::string_view key) const { return at(key).as_string(); }
