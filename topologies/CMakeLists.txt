@@ -1,6 +1,7 @@
 # topologies: JSON formats (robots, hardware parameters, boards, platforms, mappings, experiments,
 # sweeps), their strict loading and validation, routing and generated mappings.
 add_library(tsim_topologies
+  src/parameter_file.cpp
   src/cpu_parameters.cpp
   src/input_error.cpp
   src/json_reader.cpp

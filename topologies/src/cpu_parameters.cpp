@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "tsim/topologies/parameter_file.hpp"
+
 namespace tsim::topologies {
 
 namespace {
@@ -18,25 +20,10 @@ std::int64_t whole_hertz(double mhz) {
 }
 constexpr std::string_view bad_clock = "must be a positive whole number of kHz below 10 GHz";
 
-// Reads the documented parameters of one file: each call checks the parameter's documentation
-// fields and returns its value.
-class ParameterFile {
+// The CPU file's value kinds, over the common parameter format.
+class CpuParameterFile : public ParameterFile {
 public:
-    explicit ParameterFile(const JsonReader& document) : document_(document) { document_.allow("comment"); }
-
-    JsonReader value(std::string_view key, std::string_view unit) const {
-        const JsonReader p = document_.at(key);
-        if (const std::string u = p.string("unit"); u != unit)
-            throw p.error_at("unit", fmt::format("expected unit \"{}\", got \"{}\"", unit, u));
-        if (p.string("meaning").empty()) throw p.error_at("meaning", "must not be empty");
-        if (p.string("source").empty()) throw p.error_at("source", "must not be empty");
-        const std::string mark = p.string("confidence");
-        if (mark != "DS" && mark != "TAB" && mark != "EST" && mark != "UNCONFIRMED")
-            throw p.error_at("confidence", fmt::format("must be one of DS, TAB, EST, UNCONFIRMED, got \"{}\"", mark));
-        JsonReader v = p.at("value");
-        p.finish();
-        return v;
-    }
+    using ParameterFile::ParameterFile;
 
     std::int64_t cycles(std::string_view key, std::string_view unit = "processor cycles") const {
         return value(key, unit).as_integer(0, 1'000'000);
@@ -57,16 +44,12 @@ public:
         return hz;
     }
 
-    void finish() const { document_.finish(); }
-
-private:
-    const JsonReader& document_;
 };
 
 }  // namespace
 
 sim::CpuParameters read_cpu_parameters(const JsonReader& document) {
-    const ParameterFile f(document);
+    const CpuParameterFile f(document);
     sim::CpuParameters p;
     p.name = document.file();
     p.clock_hz = f.hertz("clock_mhz");

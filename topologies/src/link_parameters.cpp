@@ -1,33 +1,14 @@
 #include "tsim/topologies/link_parameters.hpp"
 
-#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "tsim/topologies/parameter_file.hpp"
+
 namespace tsim::topologies {
 
 namespace {
-
-constexpr std::array<std::string_view, 4> confidence_marks{"DS", "TAB", "EST", "UNCONFIRMED"};
-
-// The value of the parameter object `key`, after checking its unit and its documentation fields.
-JsonReader parameter(const JsonReader& document, std::string_view key, std::string_view unit) {
-    const JsonReader p = document.at(key);
-    const std::string actual_unit = p.string("unit");
-    if (actual_unit != unit)
-        throw p.error_at("unit", fmt::format("expected unit \"{}\", got \"{}\"", unit, actual_unit));
-    for (std::string_view text : {"meaning", "source"})
-        if (p.string(text).empty()) throw p.error_at(text, "must not be empty");
-    const std::string mark = p.string("confidence");
-    bool known = false;
-    for (auto m : confidence_marks) known = known || m == mark;
-    if (!known)
-        throw p.error_at("confidence", fmt::format("must be one of DS, TAB, EST, UNCONFIRMED, got \"{}\"", mark));
-    JsonReader value = p.at("value");
-    p.finish();
-    return value;
-}
 
 double positive(const JsonReader& value) {
     const double v = value.as_number();
@@ -44,46 +25,46 @@ double non_negative(const JsonReader& value) {
 }  // namespace
 
 sim::LinkParameters read_link_parameters(const JsonReader& document) {
-    document.allow("comment");
+    const ParameterFile f(document);
     sim::LinkParameters p;
-    for (const JsonReader& s : parameter(document, "speeds_mbit", "Mbit/s").as_array()) {
+    for (const JsonReader& s : f.value("speeds_mbit", "Mbit/s").as_array()) {
         // A bit time is 10^6 ps / speed; speeds that do not divide it exactly are not link speeds.
         const int mbit = static_cast<int>(s.as_integer(1, 1000));
         if (1'000'000 % mbit != 0) throw s.error(fmt::format("{} Mbit/s has no whole picosecond bit time", mbit));
         p.speeds_mbit.push_back(mbit);
     }
     if (p.speeds_mbit.empty()) throw document.error_at("speeds_mbit", "needs at least one speed");
-    p.links_per_transputer = static_cast<int>(parameter(document, "links_per_transputer", "links").as_integer(1, 64));
-    p.data_packet_bits = static_cast<int>(parameter(document, "data_packet_bits", "bit times").as_integer(1, 64));
-    p.ack_packet_bits = static_cast<int>(parameter(document, "ack_packet_bits", "bit times").as_integer(1, 64));
+    p.links_per_transputer = static_cast<int>(f.value("links_per_transputer", "links").as_integer(1, 64));
+    p.data_packet_bits = static_cast<int>(f.value("data_packet_bits", "bit times").as_integer(1, 64));
+    p.ack_packet_bits = static_cast<int>(f.value("ack_packet_bits", "bit times").as_integer(1, 64));
     {
-        const JsonReader v = parameter(document, "ack_start_bits", "bit times");
+        const JsonReader v = f.value("ack_start_bits", "bit times");
         p.ack_start_bits = non_negative(v);
         // The receiver can only acknowledge a packet it has started to receive.
         if (p.ack_start_bits > p.data_packet_bits)
             throw v.error(fmt::format("must be at most data_packet_bits ({}), got {}", p.data_packet_bits, p.ack_start_bits));
     }
-    p.ack_recognition_bits = non_negative(parameter(document, "ack_recognition_bits", "bit times"));
+    p.ack_recognition_bits = non_negative(f.value("ack_recognition_bits", "bit times"));
     p.engine_byte_time = sim::Picoseconds{std::llround(
-        1000.0 * non_negative(parameter(document, "engine_byte_time_ns", "ns")))};
-    p.cpu_setup_cycles = static_cast<int>(parameter(document, "cpu_setup_cycles", "processor cycles").as_integer(0, 10000));
+        1000.0 * non_negative(f.value("engine_byte_time_ns", "ns")))};
+    p.cpu_setup_cycles = static_cast<int>(f.value("cpu_setup_cycles", "processor cycles").as_integer(0, 10000));
     document.finish();
     return p;
 }
 
 sim::C004Parameters read_c004_parameters(const JsonReader& document) {
-    document.allow("comment");
+    const ParameterFile f(document);
     sim::C004Parameters p;
-    p.ports = static_cast<int>(parameter(document, "ports", "links").as_integer(2, 1024));
-    p.packet_latency_bits = non_negative(parameter(document, "packet_latency_bits", "bit times"));
+    p.ports = static_cast<int>(f.value("ports", "links").as_integer(2, 1024));
+    p.packet_latency_bits = non_negative(f.value("packet_latency_bits", "bit times"));
     document.finish();
     return p;
 }
 
 sim::HostParameters read_host_parameters(const JsonReader& document) {
-    document.allow("comment");
+    const ParameterFile f(document);
     sim::HostParameters p;
-    p.byte_rate_kbytes_per_s = positive(parameter(document, "host_byte_rate_kbytes_per_s", "Kbytes/s (1 Kbyte = 1000 bytes)"));
+    p.byte_rate_kbytes_per_s = positive(f.value("host_byte_rate_kbytes_per_s", "Kbytes/s (1 Kbyte = 1000 bytes)"));
     document.finish();
     return p;
 }
