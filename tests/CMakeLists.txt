@@ -11,6 +11,8 @@ function(tsim_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE tsim_catch_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE TSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # tests/support/: helpers shared by the areas' tests.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 

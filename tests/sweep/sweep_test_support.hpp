@@ -1,8 +1,10 @@
 #pragma once
 // Shared helpers of the sweep tests: a sweep parsed from text placed in the source tree (so that
-// its relative paths reach the shipped configs), and the message of the InputError a call throws.
+// its relative paths reach the shipped configs), and the message of the InputError a call throws
+// (tests/support/input_error_text.hpp).
 #include <string>
 
+#include "support/input_error_text.hpp"
 #include "tsim/topologies/sweep.hpp"
 
 namespace tsim::topologies::test {
@@ -17,13 +19,6 @@ inline Sweep sweep_of(const std::string& rest) {
                        sweep_file());
 }
 
-inline std::string error_of(auto&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using tsim::test::error_of;
 
 }  // namespace tsim::topologies::test

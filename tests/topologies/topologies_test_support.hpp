@@ -1,22 +1,15 @@
 #pragma once
 // Shared helpers of the topologies tests: JSON from text, and the message of the InputError a
-// call throws.
+// call throws (tests/support/input_error_text.hpp).
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "tsim/topologies/input_error.hpp"
+#include "support/input_error_text.hpp"
 
 namespace tsim::topologies::test {
 
-inline std::string error_of(auto&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using tsim::test::error_of;
 
 inline std::string source_path(const std::string& relative) { return std::string(TSIM_SOURCE_DIR) + "/" + relative; }
 
