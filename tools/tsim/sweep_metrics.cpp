@@ -36,6 +36,7 @@ dynamics::TorqueError torque_error(const Experiment& e, const dynamics::Robot& r
 
 std::string seconds(Picoseconds p) { return format_number(p.seconds()); }
 std::string seconds(const std::optional<Picoseconds>& p) { return p ? seconds(*p) : std::string(); }
+std::string count(const std::optional<std::size_t>& n) { return n ? std::to_string(*n) : std::string(); }
 
 template <class T>
 std::string at_joint(const std::vector<T>& v, std::size_t joint) {
@@ -69,6 +70,13 @@ MetricRow report_row(const Experiment& e, const dynamics::Robot& robot, const Va
         {"formula_joint", std::to_string(i)},
         {"latency_s", seconds(r.latency)},
         {"first_sample_s", seconds(r.first_sample)},
+        {"feeding", std::string(to_string(r.feeding))},
+        {"first_tau_s", seconds(r.startup.first_tau)},
+        {"samples_to_settle", count(r.startup.samples_to_settle)},
+        {"settle_cycle", count(r.startup.cycle)},
+        {"settled_at_s", seconds(r.startup.settled_at)},
+        {"steady_window_begin", std::to_string(r.window_begin)},
+        {"steady_window_end", std::to_string(r.window_end)},
         {"speedup", format_number(speedup)},
         {"efficiency", format_number(speedup / static_cast<double>(r.processors))},
         {"t_F_s", at_joint(c.forward, i)},
@@ -83,6 +91,7 @@ MetricRow report_row(const Experiment& e, const dynamics::Robot& robot, const Va
         {"cpu_sharing_s", seconds(r.breakdown.cpu_sharing)},
         {"channel_instructions_s", seconds(r.breakdown.channel_instructions)},
         {"forwarding_s", seconds(r.breakdown.forwarding)},
+        {"io_s", seconds(r.breakdown.io)},
         {"scheduling_s", seconds(r.breakdown.scheduling)},
         {"waiting_s", seconds(r.breakdown.waiting)},
     };

@@ -1,9 +1,10 @@
 #pragma once
 // The run function `tsim sweep` hands the sweep engine: a run's experiment is read, each of its
-// variants simulated with the experiment runner (topologies/experiment_runner.hpp), and each
-// variant's report flattened into one row of named cells, units in the names (README, "Sweeps"):
-// the run report's figures (period, formula, ratio, latency, speedup, efficiency, the breakdown,
-// the component times at the formula's joint, CPU and link utilisation), and the error of the
+// variants simulated with the experiment runner (topologies/experiment_runner.hpp), fed by the host
+// as in the paper, and each variant's report flattened into one row of named cells, units in the
+// names (README, "Sweeps"): the run report's figures (period, formula, ratio, latency, start-up,
+// speedup, efficiency, the steady window, the breakdown, the component times at the formula's
+// joint, CPU and link utilisation), and the error of the
 // torques the host received against the exact sequential torques of the dynamics library.
 #include "tsim/topologies/sweep_engine.hpp"
 
