@@ -23,17 +23,22 @@ std::string_view to_string(Activity a) noexcept {
 
 TrackId Recorder::add_track(TrackKind kind, std::string_view name, std::string_view group) {
     tracks_.push_back(Track{kind, std::string(name), std::string(group)});
+    last_label_.push_back(no_label);
     return static_cast<TrackId>(tracks_.size() - 1);
 }
 
 void Recorder::record(TrackId track, Activity activity, Picoseconds begin, Picoseconds end, std::string_view label) {
     if (end <= begin) return;
-    auto it = label_ids_.find(label);
-    if (it == label_ids_.end()) {
-        it = label_ids_.emplace(std::string(label), static_cast<std::uint32_t>(labels_.size())).first;
-        labels_.emplace_back(label);
+    std::uint32_t& last = last_label_[track];
+    if (last == no_label || labels_[last] != label) {
+        auto it = label_ids_.find(label);
+        if (it == label_ids_.end()) {
+            it = label_ids_.emplace(std::string(label), static_cast<std::uint32_t>(labels_.size())).first;
+            labels_.emplace_back(label);
+        }
+        last = it->second;
     }
-    intervals_.push_back(Interval{track, activity, begin, end, it->second});
+    intervals_.push_back(Interval{track, activity, begin, end, last});
 }
 
 Picoseconds Recorder::total(TrackId track, Activity activity) const {

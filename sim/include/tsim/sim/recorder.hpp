@@ -2,10 +2,12 @@
 // What every process, CPU and link did over simulated time, as intervals on named tracks. The models
 // record; reports and the Chrome trace export read. Recording is optional (Kernel::set_recorder) and
 // in event order, so two runs of the same inputs record the same intervals in the same order.
+#include <cstddef>
 #include <cstdint>
-#include <map>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "tsim/sim/time.hpp"
@@ -56,7 +58,17 @@ private:
     std::vector<Track> tracks_;
     std::vector<Interval> intervals_;
     std::vector<std::string> labels_;
-    std::map<std::string, std::uint32_t, std::less<>> label_ids_;
+    // Label text -> index, looked up on every interval recorded (a run records hundreds of
+    // thousands of intervals with a few hundred labels): first the label the track used last (a
+    // CPU, process or link mostly repeats its label), then a hash map found by string_view without
+    // a copy. The indices are the order of first use either way.
+    std::vector<std::uint32_t> last_label_;  // per track; no_label before its first interval
+    static constexpr std::uint32_t no_label = UINT32_MAX;
+    struct LabelHash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
+    };
+    std::unordered_map<std::string, std::uint32_t, LabelHash, std::equal_to<>> label_ids_;
 };
 
 }  // namespace tsim::sim
