@@ -111,8 +111,11 @@ private:
 class ProgressBar {
 public:
     explicit ProgressBar(bool enabled) : enabled_(enabled), start_(Clock::now()), last_(start_) {}
-    ~ProgressBar() {
+    ~ProgressBar() { finish(); }
+    // Ends the bar's line, so that what follows on the terminal starts on a line of its own.
+    void finish() {
         if (drawn_) std::fputc('\n', stderr);
+        drawn_ = false;
     }
     void update(std::size_t done, std::size_t total) {
         const auto now = Clock::now();
@@ -163,6 +166,7 @@ int run_sweep_command(const SweepCommandOptions& o) {
                                       });
     // A shard with no run left still gets its table (for tsim merge): the identity line alone.
     if (!table.exists()) table.append(table_preamble(sweep, shard));
+    progress.finish();
     std::printf("%s\n", fmt::format("{}: {} runs written to {}{}", sweep.name, ran, o.out,
                                     resumed ? fmt::format(" ({} were there already)", resumed) : "")
                             .c_str());
