@@ -132,18 +132,27 @@ def plot_error(args):
         ax.loglog([number(r, "dt_s") * 1e3 for r in group], [number(r, column(args)) for r in group],
                   marker=marker, color=color, ls="-" if predictor == "hold" else "--",
                   label=f"{variant}, {predictor}")
-    # The shortest dt a mapping sustains is its simulated sample period (the same at every dt).
+    # The shortest dt a mapping sustains is its simulated sample period (the same at every dt); the
+    # sequential version's (no prediction error) is the speedup's baseline: speedup x period.
+    shortest = {}
     for (variant,), group in sorted(by(rows, "variant").items()):
-        period = min(number(r, "period_s") for r in group) * 1e3
+        shortest[variant] = (min(number(r, "period_s") for r in group) * 1e3, group[0].get("platform", ""))
+        if "speedup" in group[0] and "sequential" not in shortest:
+            r = group[0]
+            shortest["sequential"] = (number(r, "speedup") * number(r, "period_s") * 1e3, "one T805, exact")
+    for variant, (period, platform) in sorted(shortest.items(), key=lambda v: v[1][0]):
         color, _ = variant_style(variant)
-        ax.axvline(period, color=color, lw=1, ls=":")
-        ax.annotate(f"{variant}: shortest dt\n{period:.2f} ms on {group[0].get('platform', '')}",
-                    (period, 0.97), xycoords=("data", "axes fraction"), va="top", ha="right", fontsize=7,
-                    rotation=90, color=color)
+        ax.axvline(period, color=color, lw=1.2, ls=":", label=f"{variant}: shortest dt {period:.2f} ms ({platform})")
+    fastest = min(period for period, _ in shortest.values())
+    left, right = ax.get_xlim()
+    ax.axvspan(left, fastest, color="black", alpha=0.06, lw=0)
+    ax.set_xlim(left, right)
+    ax.text(fastest, 0.02, "  no mapping keeps up  ", transform=ax.get_xaxis_transform(), ha="right", va="bottom",
+            fontsize=7, color="dimgray")
     ax.set(xlabel="sample period dt (ms)", ylabel=LABEL[column(args)],
-           title="Prediction error against dt (solid: hold, dashed: linear)")
+           title="Prediction error against dt (solid: hold, dashed: linear; dotted: shortest dt)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=7, loc="lower right")
     save(fig, args.out)
 
 
