@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The sweep speed benchmark (README, "Sweep speed"): times `tsim sweep` on the 1000-run benchmark
+# sweep with each --jobs count, REPEATS times each, and prints the median wall time, runs per
+# second and the scaling from the first jobs count to the others. Every table must have the same
+# bytes (checked with cmp). Speed is reported here, never asserted in a test.
+#   bash tools/bench/sweep_bench.sh            (from the repository root, after tools/dev.sh build)
+# Environment: TSIM (default build/tools/tsim/tsim), SWEEP (default configs/sweeps/benchmark_1000.json),
+# REPEATS (default 3), JOBS_LIST (default "1 2").
+set -euo pipefail
+TSIM=${TSIM:-build/tools/tsim/tsim}
+SWEEP=${SWEEP:-configs/sweeps/benchmark_1000.json}
+REPEATS=${REPEATS:-3}
+JOBS_LIST=${JOBS_LIST:-"1 2"}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+
+load() { cut -d' ' -f1-3 /proc/loadavg; }
+echo "sweep $SWEEP, each case $REPEATS times, $(nproc) cores; load average (1, 5, 15 min) before: $(load)"
+first_median=""
+first_table=""
+for jobs in $JOBS_LIST; do
+  times=()
+  for _ in $(seq "$REPEATS"); do
+    rm -f "$scratch/jobs$jobs.csv"
+    start=$(date +%s%N)
+    "$TSIM" sweep "$SWEEP" --out "$scratch/jobs$jobs.csv" --jobs "$jobs" >/dev/null
+    end=$(date +%s%N)
+    times+=($(( (end - start) / 1000000 )))
+  done
+  sorted=($(printf '%s\n' "${times[@]}" | sort -n))
+  median=${sorted[$(( REPEATS / 2 ))]}
+  runs=$(( $(grep -vc '^#' "$scratch/jobs$jobs.csv") - 1 ))  # rows (one variant per run) less the header
+  line=$(awk -v m="$median" -v r="$runs" -v j="$jobs" -v all="${times[*]}" \
+    'BEGIN { printf "--jobs %s: %d runs, median %.1f s (all: %s ms), %.1f runs/s", j, r, m / 1000, all, r / (m / 1000) }')
+  if [ -z "$first_median" ]; then
+    first_median=$median
+    first_table=$scratch/jobs$jobs.csv
+  else
+    cmp "$first_table" "$scratch/jobs$jobs.csv"
+    line+=$(awk -v a="$first_median" -v b="$median" 'BEGIN { printf ", scaling %.2f", a / b }')
+  fi
+  echo "$line"
+done
+echo "identical tables: yes; load average after: $(load)"
