@@ -17,18 +17,18 @@ option(TSIM_TESTS "Build the Catch2 test suite" ON)
 option(TSIM_BENCHMARKS "Build the benchmarks (Google Benchmark, KDL, SimGrid peers)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
-if(TSIM_FUZZ)
-  # Instrument everything for coverage-guided fuzzing; only the harnesses link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  # clang 14 cannot emit UBSan's function-type prologue for split coroutines once coverage
-  # instrumentation is on ("Cannot represent a difference across sections", LLVM #49689); the
-  # sanitizer pass (TSIM_SANITIZE) keeps that check.
-  add_compile_options(-fno-sanitize=function)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-if(TSIM_SANITIZE)
+if(TSIM_SANITIZE OR TSIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TSIM_FUZZ)
+  # Instrument everything for coverage-guided fuzzing; only the harnesses link libFuzzer's main, the
+  # tests of the same build run with the sanitizers' default coverage callbacks.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  # clang 14 cannot emit UBSan's function-type prologue for split coroutines once coverage
+  # instrumentation is on ("Cannot represent a difference across sections", LLVM #49689); a
+  # TSIM_SANITIZE build without TSIM_FUZZ keeps that check.
+  add_compile_options(-fno-sanitize=function)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

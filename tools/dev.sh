@@ -4,10 +4,11 @@
 #   bash tools/dev.sh test   install what is missing, build, run every test (ctest)
 #   bash tools/dev.sh setup  only install missing Debian packages (idempotent, as root, no TTY)
 #   bash tools/dev.sh build  only configure and build (Release, Ninja when present)
-#   bash tools/dev.sh fuzz   bounded libFuzzer run of every input reader
-#   bash tools/dev.sh check  `test`, then the suite under ASan+UBSan (clang 14), then `fuzz`
-# Environment: BUILD_DIR (default build), JOBS (default: nproc), TSIM_SKIP_SANITIZE=1 to skip the
-# sanitizer pass of `test`.
+#   bash tools/dev.sh fuzz   only the bounded libFuzzer run of every input reader
+# `test` is ctest of the Release build (GCC), then ctest again in a clang 14 ASan+UBSan build, then
+# a bounded fuzz run of every input reader in that build (60 s in all).
+# Environment: BUILD_DIR (default build; the checked build is BUILD_DIR-check), JOBS (default:
+# nproc), TSIM_SKIP_SANITIZE=1 to skip the sanitizer and fuzz passes of `test`, TSIM_FUZZ_SECONDS.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -66,42 +67,46 @@ run_tests() {
   build
   (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
   if [ "${TSIM_SKIP_SANITIZE:-0}" != 1 ]; then
-    # Second pass: the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang 14);
-    # any report aborts the test that triggered it.
-    local sdir="${BUILD_DIR}-sanitize"
-    configure "$sdir" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DTSIM_SANITIZE=ON \
-      -DTSIM_BENCHMARKS=OFF
-    cmake --build "$sdir" -j "$JOBS"
-    (cd "$sdir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    checked_build
+    # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer: any report makes
+    # the process that triggered it exit non-zero, and so its test fail.
+    (cd "$CHECK_DIR" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --output-on-failure -j "$JOBS")
+    run_fuzz
   fi
+}
+
+# The robustness build (issue 6): clang 14 with ASan + UBSan and libFuzzer's coverage
+# instrumentation, in which both the test suite and the fuzz harnesses run, so one build serves
+# both passes. -O0: a third of the -O3 compile time, and the sanitizers' checks do not depend on
+# optimisation; line tables only, for file:line in reports.
+CHECK_DIR="${BUILD_DIR}-check"
+checked_build() {
+  configure "$CHECK_DIR" -DCMAKE_CXX_COMPILER=clang++-14 -DTSIM_FUZZ=ON -DTSIM_BENCHMARKS=OFF \
+    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -gline-tables-only"
+  cmake --build "$CHECK_DIR" -j "$JOBS" --target all fuzzers
 }
 
 # Bounded libFuzzer run of every harness in tests/fuzz/ over its seed corpus (TSIM_FUZZ_SECONDS in
 # total, default 60, shared between harnesses). New inputs go to a scratch folder, not the repo.
 # A crash, a sanitizer report or an exception other than InputError fails the run; the input that
-# caused it is left in build-fuzz/crashes/ and belongs in the corpus as a regression case.
+# caused it is left in build-check/crashes/ and belongs in the corpus as a regression case.
 run_fuzz() {
-  local fdir="${BUILD_DIR}-fuzz"
-  configure "$fdir" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DTSIM_FUZZ=ON \
-    -DTSIM_BENCHMARKS=OFF
-  cmake --build "$fdir" -j "$JOBS" --target fuzzers
-  local harnesses=("$fdir"/tests/fuzz/fuzz_*)
+  checked_build
+  local harnesses=("$CHECK_DIR"/tests/fuzz/fuzz_*)
   local total=${TSIM_FUZZ_SECONDS:-60}
   local each=$(( total / ${#harnesses[@]} ))
   [ "$each" -ge 5 ] || each=5
-  mkdir -p "$fdir/crashes"
+  mkdir -p "$CHECK_DIR/crashes"
   for h in "${harnesses[@]}"; do
     local name; name=$(basename "$h"); name=${name#fuzz_}
-    local scratch="$fdir/corpus-work/$name"
+    local scratch="$CHECK_DIR/corpus-work/$name"
     mkdir -p "$scratch"
-    echo "fuzz: $name for ${each}s"
     ASAN_OPTIONS=detect_leaks=1 "$h" -max_total_time="$each" -timeout=10 -rss_limit_mb=2048 \
-      -artifact_prefix="$fdir/crashes/$name-" -print_final_stats=0 \
-      "$scratch" "tests/fuzz/corpus/$name" > "$fdir/fuzz-$name.log" 2>&1 \
-      || { tail -n 40 "$fdir/fuzz-$name.log"; echo "fuzz: $name FAILED"; return 1; }
-    # libFuzzer's last status line: executions, coverage, corpus size.
-    grep -E '^#[0-9]+[[:space:]]+DONE' "$fdir/fuzz-$name.log" | tail -n 1 | sed "s/^/fuzz: $name: /" || true
+      -artifact_prefix="$CHECK_DIR/crashes/$name-" -print_final_stats=0 \
+      "$scratch" "tests/fuzz/corpus/$name" > "$CHECK_DIR/fuzz-$name.log" 2>&1 \
+      || { tail -n 40 "$CHECK_DIR/fuzz-$name.log"; echo "fuzz: $name FAILED"; return 1; }
+    echo "fuzz: $name ${each}s: $(grep -E '^#[0-9]+' "$CHECK_DIR/fuzz-$name.log" | tail -n 1)"
   done
   echo "fuzz: all harnesses ran without a finding"
 }
@@ -110,10 +115,7 @@ case "${1:-}" in
   setup) setup ;;
   build) setup; build ;;
   run) setup; run_default ;;
-  # The sanitizer pass and the fuzz run are not yet part of `test` (and so of CI): they were not
-  # verified on the whole tree at the end of session 1. `check` runs them; see README.
-  test) setup; TSIM_SKIP_SANITIZE=1 run_tests ;;
-  check) setup; run_tests; run_fuzz ;;
+  test) setup; run_tests ;;
   fuzz) setup; run_fuzz ;;
   *) sed -n '2,11p' "$0"; exit 2 ;;
 esac
