@@ -122,9 +122,9 @@ TEST_CASE("explicit mapping errors name the offending entry", "[mapping][errors]
     CHECK(error_of([] { mapping_of(R"({"tasks": [{"task": "G1", "processor": "a.T0"}]})"); }) ==
           "m.json: /tasks/0/task: \"G1\" is not a task (F1..FN, B1..BN, host_in, host_out)");
     CHECK(error_of([] { mapping_of(R"({"generate": "pipelined"})"); }) ==
-          "m.json: /generate: expected \"sequential\", \"prediction\" or \"modified\", got \"pipelined\"");
+          "m.json: /generate: expected \"sequential\", \"prediction\", \"modified\" or \"wavefront\", got \"pipelined\"");
     CHECK(error_of([] { mapping_of(R"({"generate": "modified", "tasks": []})"); }) ==
-          "m.json: (document): a mapping has either \"generate\" (sequential, prediction, modified) or \"tasks\"");
+          "m.json: (document): a mapping has either \"generate\" (sequential, prediction, modified, wavefront) or \"tasks\"");
 }
 
 TEST_CASE("a mapping onto a processor no link reaches is an impossible route", "[mapping][errors]") {

@@ -52,9 +52,10 @@ constexpr Feeding feedings[] = {Feeding::host_fed, Feeding::free_running};
 // The torques dynamics::VariantRunner gives for the same experiment, sample by sample.
 template <class S>
 std::vector<std::vector<double>> reference_torques(const Runs& r, Variant v, std::size_t samples) {
-    const auto variant = v == Variant::sequential   ? dyn::Variant::sequential
-                         : v == Variant::prediction ? dyn::Variant::prediction
-                                                    : dyn::Variant::modified;
+    // The wavefront is the exact algorithm: its reference is the sequential version.
+    const auto variant = v == Variant::sequential || v == Variant::wavefront ? dyn::Variant::sequential
+                         : v == Variant::prediction                          ? dyn::Variant::prediction
+                                                                             : dyn::Variant::modified;
     dyn::VariantRunner<S> runner(dyn::make_robot_model<S>(r.robot), variant, r.experiment.predictor);
     const auto trajectory = open_trajectory(r.experiment.trajectory_path, r.robot.joints());
     std::vector<std::vector<double>> out;
@@ -214,7 +215,7 @@ TEST_CASE("generated mappings for 1 to 12 joints run without deadlock on enough 
         const nlohmann::json changes = {{"robot", (dir / "tsim_general_robot.json").string()},
                                         {"trajectory", (dir / "tsim_general_trajectory.json").string()},
                                         {"platform", platform},
-                                        {"variants", {"sequential", "prediction", "modified"}}};
+                                        {"variants", {"sequential", "prediction", "modified", "wavefront"}}};
         Runs r;
         REQUIRE_NOTHROW(r = run_all(changes, 6));
         for (const auto& run : r.runs) {
@@ -322,6 +323,49 @@ TEST_CASE("double buffering changes when messages travel, not what the host rece
             INFO(to_string(run.variant) << " " << to_string(run.buffering) << " " << to_string(feeding));
             const auto want = reference_torques<float>(r, run.variant, samples);
             for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
+        }
+    }
+}
+
+namespace {
+
+nlohmann::json wavefront(const char* buffering) {
+    return {{"variants", {{{"variant", "wavefront"}, {"mapping", {{"generate", "wavefront"}, {"buffering", buffering}}}}}}};
+}
+
+}  // namespace
+
+TEST_CASE("the wavefront schedule returns the exact sequential torques bit for bit", "[runner]") {
+    // Nothing is predicted: every task uses its neighbours' values of the same sample, so the
+    // torques are the sequential version's (dynamics::VariantRunner), whatever the timing.
+    const std::size_t samples = 12;
+    for (const char* precision : {"float", "double"}) {
+        for (const Feeding feeding : feedings) {
+            for (const char* buffering : {"single", "double"}) {
+                INFO(precision << " " << to_string(feeding) << " " << buffering);
+                nlohmann::json changes = wavefront(buffering);
+                changes["precision"] = precision;
+                const Runs r = run_all(changes, samples, feeding);
+                const VariantRun& run = r.runs.front();
+                REQUIRE(run.variant == Variant::wavefront);
+                const auto want = std::string(precision) == "float" ? reference_torques<float>(r, Variant::sequential, samples)
+                                                                    : reference_torques<double>(r, Variant::sequential, samples);
+                for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
+                CHECK(run.processors == r.robot.joints());
+            }
+        }
+    }
+}
+
+TEST_CASE("in steady state the wavefront's period is never below max over i of t(F_i) + t(B_i)", "[runner]") {
+    // Processor i computes F_i and B_i of every sample. The wavefront fills for longer than the
+    // prediction versions (forward sweeps run up to N - i + 1 samples ahead): in a short run the
+    // torques of the window can still come at the rate of work done earlier, so 40 samples.
+    for (const Feeding feeding : feedings) {
+        for (const char* buffering : {"single", "double"}) {
+            INFO(to_string(feeding) << " " << buffering);
+            const VariantRun run = run_all(wavefront(buffering), 40, feeding).runs.front();
+            CHECK(run.period >= run.formula);
         }
     }
 }

@@ -142,7 +142,8 @@ std::string formula_text(Variant v, Buffering b) {
     switch (v) {
         case Variant::sequential: return "sum over i of t(F_i)+t(B_i)";
         case Variant::prediction: return b == Buffering::double_ ? "max(t(F_i), t(F_i->F_i+1))" : "t(F_i)+t(F_i->F_i+1)";
-        case Variant::modified: return "t(F_i)+t(B_i)";
+        case Variant::modified:
+        case Variant::wavefront: return "t(F_i)+t(B_i)";
     }
     return "";
 }

@@ -91,7 +91,7 @@ Experiment read_experiment(const nlohmann::json& document, const std::string& fi
         const JsonReader name = v.is_object() ? v.at("variant") : v;
         const auto variant = parse_variant(name.as_string());
         if (!variant)
-            throw name.error(fmt::format("expected \"sequential\", \"prediction\" or \"modified\", got \"{}\"",
+            throw name.error(fmt::format("expected \"sequential\", \"prediction\", \"modified\" or \"wavefront\", got \"{}\"",
                                          name.as_string()));
         spec.variant = *variant;
         std::optional<JsonReader> mapping, own_platform;

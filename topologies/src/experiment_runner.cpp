@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -83,6 +84,7 @@ bool predicted(Variant variant, MessageKind kind) {
                    kind == MessageKind::forward_to_backward;
         case Variant::modified:
             return kind == MessageKind::forward_to_forward || kind == MessageKind::backward_to_backward;
+        case Variant::wavefront: return false;
     }
     return false;
 }
@@ -123,7 +125,7 @@ public:
           feeding_(feeding),
           joints_(robot.joints()),
           samples_(samples),
-          startup_(v.variant == Variant::sequential ? 0 : dyn::startup_samples(e.predictor)),
+          startup_(predicts(v.variant) ? dyn::startup_samples(e.predictor) : 0),
           model_(dyn::make_robot_model<S>(robot)),
           counts_(dyn::count_link_operations(robot, e.predictor)),
           trajectory_(open_trajectory(e.trajectory_path, robot.joints())),
@@ -177,6 +179,12 @@ private:
         // that the destination cannot take yet, and every message behind it on that link would
         // wait (head-of-line blocking; the prediction version deadlocked so).
         bool ack_on_arrival = false;
+        // Wavefront: F_i's messages to the backward tasks wait in a queue on the receiving node
+        // until B_i comes to that sample, so that F_i can take the next sample's forward sweep at
+        // once. The queue (an occam buffer process) hands one over on a request from the task.
+        bool queued = false;
+        std::unique_ptr<sim::Channel<Packet<S>>> request;     // task -> queue: "the next one"
+        std::unique_ptr<sim::Channel<Packet<S>>> from_queue;  // queue -> task
         // Double buffering: the sending task hands the message to this buffer on its own node, which
         // transmits it.
         std::unique_ptr<sim::Channel<Packet<S>>> outbox;
@@ -200,7 +208,11 @@ private:
     };
 
     std::size_t scalar_bytes() const { return experiment_.precision == Precision::single ? 4 : 8; }
-    bool exact(std::size_t t) const { return variant_.variant == Variant::sequential || t < startup_; }
+    static bool predicts(Variant v) { return v == Variant::prediction || v == Variant::modified; }
+    bool exact(std::size_t t) const { return !predicts(variant_.variant) || t < startup_; }
+    // The wavefront's host feeds (and collects) every joint on its own: the trajectory is known, so
+    // joint 1's next sample need not wait until the last joint has taken this one.
+    bool per_joint_host() const { return variant_.variant == Variant::wavefront; }
     bool is_predicted(const Logical& c) const { return predicted(variant_.variant, c.message.kind); }
     // Whether the message of sample t is sent: a predicted message of the last sample is not needed.
     bool sends(const Logical& c, std::size_t t) const { return !is_predicted(c) || exact(t) || t + 1 < samples_; }
@@ -286,12 +298,18 @@ private:
             // Double buffering puts a buffer at both ends of every transfer between nodes; the host's
             // input has no CPU to free, so it keeps sending itself.
             const bool buffered = double_buffered() && !c.route.hops.empty();
-            c.early = c.latched || buffered;
+            c.queued = variant_.variant == Variant::wavefront && (c.message.kind == MessageKind::forward_to_backward ||
+                                                                  c.message.kind == MessageKind::next_forward_to_backward);
+            c.early = c.latched || buffered || c.queued;
             c.ack_on_arrival = c.latched && !double_buffered();
             if (buffered && c.message.kind != MessageKind::host_to_forward)
                 c.outbox = std::make_unique<sim::Channel<Packet<S>>>(c.name + " outbox", c.bytes);
             if (c.early || c.mode == Logical::Mode::routed)
                 c.to_task = std::make_unique<sim::Channel<Packet<S>>>(c.name + " buffered", c.bytes);
+            if (c.queued) {
+                c.request = std::make_unique<sim::Channel<Packet<S>>>(c.name + " request", hw_.cpu.word_bytes);
+                c.from_queue = std::make_unique<sim::Channel<Packet<S>>>(c.name + " queued", c.bytes);
+            }
         }
     }
 
@@ -348,7 +366,10 @@ private:
 
     sim::Process receive(Logical& c, Packet<S>& into, std::size_t t) {
         c.receive_start[t] = kernel_.now();
-        if (c.to_task) {
+        if (c.queued) {
+            co_await c.request->out(Packet<S>{});
+            into = co_await c.from_queue->in();
+        } else if (c.to_task) {
             into = co_await c.to_task->in();
         } else if (c.mode == Logical::Mode::local) {
             into = co_await c.local->in();
@@ -405,6 +426,32 @@ private:
             if (c.ack_on_arrival && c.delivered) c.delivered->fire();
             co_await c.to_task->out(std::move(p));
             if (!c.ack_on_arrival && c.delivered) c.delivered->fire();
+        }
+    }
+
+    // Wavefront: the queue of a message to B_i, fed by the destination's buffer. Sample t's B_i
+    // comes 2(N - i) + 1 task steps after its F_i (the sweep to the tip and back); with two tasks
+    // per processor and sample that is about N - i + 1 samples, so the queue holds N - i + 1 and
+    // stops the forward sweeps beyond that: they cannot run away from the backward ones (whose
+    // CPU they share) and pile up latency.
+    sim::Process queue(Logical& c) {
+        const std::size_t depth = joints_ - c.message.to.joint + 1;
+        std::deque<Packet<S>> waiting;
+        std::size_t in = 0, out = 0;
+        while (out < c.count) {
+            std::vector<sim::ChannelCore*> guards;
+            if (in < c.count && waiting.size() < depth) guards.push_back(c.to_task.get());
+            if (!waiting.empty()) guards.push_back(c.request.get());
+            const std::size_t g = co_await sim::alt(std::span<sim::ChannelCore* const>(guards));
+            if (guards[g] == c.to_task.get()) {
+                waiting.push_back(co_await c.to_task->in());
+                ++in;
+            } else {
+                co_await c.request->in();
+                co_await c.from_queue->out(std::move(waiting.front()));
+                waiting.pop_front();
+                ++out;
+            }
         }
     }
 
@@ -529,33 +576,70 @@ private:
         }
     }
 
+    Logical& host_to(std::size_t i) {
+        return channel(MessageKind::host_to_forward, TaskId{TaskKind::host_input, 0}, TaskId{TaskKind::forward, i + 1});
+    }
+    Logical& host_from(std::size_t i) {
+        return channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0});
+    }
+    Packet<S> joint_packet(std::size_t i, std::size_t t) const {
+        const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
+        return to_packet<dyn::HostToForward<S>, S>(dyn::host_messages<S>(state.q, state.qd, state.qdd)[i]);
+    }
+    void started(std::size_t t) {
+        if (sample_start_[t] < Picoseconds::zero()) sample_start_[t] = kernel_.now();  // the first q of sample t
+    }
+    void taken(std::size_t i, std::size_t t, const Packet<S>& p) {
+        sample_done_[t] = std::max(sample_done_[t], kernel_.now());  // the last tau of sample t
+        tau_[t][i] = static_cast<double>(from_packet<dyn::BackwardToHost<S>>(p).tau);
+    }
+
+    // The paper's host: each sample's q, q', q'' for all joints in PAR, then the next sample.
     sim::Process host_input() {
-        std::vector<Logical*> to_forward;
-        for (std::size_t i = 0; i < joints_; ++i)
-            to_forward.push_back(&channel(MessageKind::host_to_forward, TaskId{TaskKind::host_input, 0}, TaskId{TaskKind::forward, i + 1}));
+        if (per_joint_host()) {
+            std::vector<sim::Process> joints;
+            for (std::size_t i = 0; i < joints_; ++i) joints.push_back(host_joint_input(i));
+            co_await sim::par(std::move(joints));
+            co_return;
+        }
         for (std::size_t t = 0; t < samples_; ++t) {
-            const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
-            const auto joints = dyn::host_messages<S>(state.q, state.qd, state.qdd);
-            sample_start_[t] = kernel_.now();
+            started(t);
             std::vector<sim::Process> outputs;
-            for (std::size_t i = 0; i < joints_; ++i)
-                outputs.push_back(send(*to_forward[i], to_packet<dyn::HostToForward<S>, S>(joints[i]), t));
+            for (std::size_t i = 0; i < joints_; ++i) outputs.push_back(send(host_to(i), joint_packet(i, t), t));
             co_await sim::par(std::move(outputs));
         }
     }
 
+    // The wavefront's host, one joint: its samples one after the other (a PAR of one output costs
+    // nothing on the host, which has no CPU model).
+    sim::Process host_joint_input(std::size_t i) {
+        for (std::size_t t = 0; t < samples_; ++t) {
+            started(t);
+            co_await sim::par(send(host_to(i), joint_packet(i, t), t));
+        }
+    }
+
     sim::Process host_output() {
-        std::vector<Logical*> from_backward;
-        for (std::size_t i = 0; i < joints_; ++i)
-            from_backward.push_back(&channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0}));
+        if (per_joint_host()) {
+            std::vector<sim::Process> joints;
+            for (std::size_t i = 0; i < joints_; ++i) joints.push_back(host_joint_output(i));
+            co_await sim::par(std::move(joints));
+            co_return;
+        }
         std::vector<Packet<S>> packets(joints_);
         for (std::size_t t = 0; t < samples_; ++t) {
             std::vector<sim::Process> inputs;
-            for (std::size_t i = 0; i < joints_; ++i) inputs.push_back(receive(*from_backward[i], packets[i], t));
+            for (std::size_t i = 0; i < joints_; ++i) inputs.push_back(receive(host_from(i), packets[i], t));
             co_await sim::par(std::move(inputs));
-            sample_done_[t] = kernel_.now();
-            for (std::size_t i = 0; i < joints_; ++i)
-                tau_[t][i] = static_cast<double>(from_packet<dyn::BackwardToHost<S>>(packets[i]).tau);
+            for (std::size_t i = 0; i < joints_; ++i) taken(i, t, packets[i]);
+        }
+    }
+
+    sim::Process host_joint_output(std::size_t i) {
+        Packet<S> p;
+        for (std::size_t t = 0; t < samples_; ++t) {
+            co_await sim::par(receive(host_from(i), p, t));
+            taken(i, t, p);
         }
     }
 
@@ -563,13 +647,11 @@ private:
     // memory of F_i's transputer (reading it is the channel output's copy; the table is filled
     // before the run), offered as soon as F_i takes the previous one.
     sim::Process source(std::size_t i) {
-        Logical& to_forward = channel(MessageKind::host_to_forward, TaskId{TaskKind::host_input, 0}, TaskId{TaskKind::forward, i + 1});
+        Logical& to_forward = host_to(i);
         for (std::size_t t = 0; t < samples_; ++t) {
-            const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
-            const auto joints = dyn::host_messages<S>(state.q, state.qd, state.qdd);
-            if (sample_start_[t] < Picoseconds::zero()) sample_start_[t] = kernel_.now();  // the first source of sample t
+            started(t);
             to_forward.send_start[t] = kernel_.now();
-            Packet<S> p = to_packet<dyn::HostToForward<S>, S>(joints[i]);
+            Packet<S> p = joint_packet(i, t);
             p.channel = to_forward.id;
             co_await to_forward.local->out(std::move(p));
         }
@@ -577,13 +659,12 @@ private:
 
     // Free running: takes tau_i of every sample on B_i's transputer.
     sim::Process sink(std::size_t i) {
-        Logical& from_backward = channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0});
+        Logical& from_backward = host_from(i);
         for (std::size_t t = 0; t < samples_; ++t) {
             from_backward.receive_start[t] = kernel_.now();
             const Packet<S> p = co_await from_backward.local->in();
             from_backward.received[t] = kernel_.now();
-            sample_done_[t] = std::max(sample_done_[t], kernel_.now());  // the last sink of sample t
-            tau_[t][i] = static_cast<double>(from_packet<dyn::BackwardToHost<S>>(p).tau);
+            taken(i, t, p);
         }
     }
 
@@ -602,7 +683,7 @@ private:
 
     void spawn_all() {
         stamps_.assign(2 * joints_, std::vector<TaskStamps>(samples_));
-        sample_start_.assign(samples_, free_running() ? Picoseconds{-1} : Picoseconds::zero());
+        sample_start_.assign(samples_, Picoseconds{-1});
         sample_done_.assign(samples_, Picoseconds::zero());
         tau_.assign(samples_, std::vector<double>(joints_, 0.0));
         // Routing processes first and at high priority: they only move messages and block at once.
@@ -613,6 +694,7 @@ private:
         for (auto& c : logical_) {
             if (c->to_task) place(c->to_node, buffer(*c), "buffer " + c->name, sim::Priority::high);
             if (c->outbox) place(c->from_node, outbox(*c), "outbox " + c->name, sim::Priority::high);
+            if (c->queued) place(c->to_node, queue(*c), "queue " + c->name, sim::Priority::high);
         }
         for (std::size_t i = 0; i < joints_; ++i)
             place(placement_.node_of_task[i], forward_process(i), task_name(TaskId{TaskKind::forward, i + 1}), sim::Priority::low);
@@ -776,6 +858,7 @@ private:
                 formula_tasks.push_back(r.formula_joint - 1);
                 break;
             case Variant::modified:
+            case Variant::wavefront:
                 for (std::size_t i = 0; i < joints_; ++i) {
                     if (ct.forward[i] + ct.backward[i] > r.formula || r.formula_joint == 0) {
                         r.formula = ct.forward[i] + ct.backward[i];

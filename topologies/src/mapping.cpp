@@ -11,6 +11,7 @@ std::string_view to_string(Variant variant) {
         case Variant::sequential: return "sequential";
         case Variant::prediction: return "prediction";
         case Variant::modified: return "modified";
+        case Variant::wavefront: return "wavefront";
     }
     return "?";
 }
@@ -18,7 +19,7 @@ std::string_view to_string(Variant variant) {
 std::string_view to_string(Buffering buffering) { return buffering == Buffering::single ? "single" : "double"; }
 
 std::optional<Variant> parse_variant(std::string_view name) {
-    for (const Variant v : {Variant::sequential, Variant::prediction, Variant::modified})
+    for (const Variant v : {Variant::sequential, Variant::prediction, Variant::modified, Variant::wavefront})
         if (to_string(v) == name) return v;
     return std::nullopt;
 }
@@ -27,7 +28,8 @@ std::size_t processors_needed(Variant variant, std::size_t joints) {
     switch (variant) {
         case Variant::sequential: return 1;
         case Variant::prediction: return 2 * joints;
-        case Variant::modified: return joints;
+        case Variant::modified:
+        case Variant::wavefront: return joints;
     }
     return 1;
 }
@@ -49,12 +51,12 @@ MappingSpec read_mapping(const JsonReader& r) {
         }
     }
     if (generate.has_value() == tasks.has_value())
-        throw r.error("a mapping has either \"generate\" (sequential, prediction, modified) or \"tasks\"");
+        throw r.error("a mapping has either \"generate\" (sequential, prediction, modified, wavefront) or \"tasks\"");
     if (generate) {
         spec.where = Location::of(*generate);
         spec.generate = parse_variant(generate->as_string());
         if (!spec.generate)
-            throw generate->error(fmt::format("expected \"sequential\", \"prediction\" or \"modified\", got \"{}\"",
+            throw generate->error(fmt::format("expected \"sequential\", \"prediction\", \"modified\" or \"wavefront\", got \"{}\"",
                                               generate->as_string()));
         if (auto fold = r.find("fold")) spec.fold = fold->as_bool();
     } else {
@@ -87,7 +89,8 @@ std::optional<std::vector<std::size_t>> generated_slots(Variant variant, std::si
                 slots[i] = 2 * i;
                 slots[joints + i] = 2 * i + 1;
                 break;
-            case Variant::modified: slots[i] = slots[joints + i] = i; break;
+            case Variant::modified:
+            case Variant::wavefront: slots[i] = slots[joints + i] = i; break;
         }
     }
     // Folding keeps neighbours together: slot s of `needed` goes to processor s*P/needed.

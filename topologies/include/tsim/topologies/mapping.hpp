@@ -2,8 +2,8 @@
 // A mapping says which processor runs each task. Either explicit (a list of task -> processor) or
 // generated along the platform's wiring: `sequential` (every task on one processor), `prediction`
 // (2N processors: F_i and B_i on neighbouring processors, pipelines laid out F_1 B_1 F_2 B_2 ...,
-// so that every message of Table 2 travels at most two links), `modified` (N processors, F_i and
-// B_i together on the i-th). With "fold": true a generated mapping that needs more processors
+// so that every message of Table 2 travels at most two links), `modified` and `wavefront` (N
+// processors, F_i and B_i together on the i-th). With "fold": true a generated mapping that needs more processors
 // than the platform has shares them (consecutive tasks on one CPU) instead of being an error.
 #include <cstddef>
 #include <optional>
@@ -20,8 +20,11 @@
 
 namespace tsim::topologies {
 
-// The paper's three versions of the algorithm (algorithm.md, "The parallel versions").
-enum class Variant { sequential, prediction, modified };
+// The paper's three versions of the algorithm (algorithm.md, "The parallel versions"), and the
+// wavefront schedule beyond the paper: the exact algorithm pipelined over N processors (F_i and
+// B_i on the i-th, as the modified version) for a known trajectory, each sample's forward sweep
+// entering F_1 as soon as the previous sample's has moved on, nothing predicted.
+enum class Variant { sequential, prediction, modified, wavefront };
 std::string_view to_string(Variant variant);
 std::optional<Variant> parse_variant(std::string_view name);
 // How a task's messages to other transputers travel (a mapping's "buffering"). single: occam's
