@@ -140,10 +140,20 @@ public:
         spawn_all();
         const sim::RunResult result = kernel_.run();
         if (result.status != sim::RunResult::Status::completed) {
+            // One line a user can act on: where the variant is, when it stopped, and the first
+            // blocked processes (the rest are counted; a run can block hundreds).
+            constexpr std::size_t shown = 6;
             std::string blocked;
-            for (const auto& b : result.blocked) blocked += fmt::format("{}{} (on {})", blocked.empty() ? "" : ", ", b.name, b.waiting_on);
-            throw SimulatedDeadlock(fmt::format("the {} variant ({}) deadlocked at {} ps: {}", to_string(variant_.variant),
-                                                to_string(feeding_), result.end_time.count(), blocked));
+            for (std::size_t i = 0; i < std::min(shown, result.blocked.size()); ++i)
+                blocked += fmt::format("{}{} (on {})", i ? ", " : "", result.blocked[i].name, result.blocked[i].waiting_on);
+            if (result.blocked.size() > shown) blocked += fmt::format(" and {} more", result.blocked.size() - shown);
+            const bool single = variant_.mapping.buffering == Buffering::single;
+            throw SimulatedDeadlock(fmt::format(
+                "{}: the {} variant ({}) deadlocked at {:.3f} us of simulated time with {} processes blocked: {}{}",
+                variant_.where.describe(), to_string(variant_.variant), to_string(feeding_),
+                static_cast<double>(result.end_time.count()) * 1e-6, result.blocked.size(), blocked,
+                single ? "; messages sharing a link can block each other with single buffering: try \"buffering\": \"double\" in the mapping"
+                       : ""));
         }
         return measure(result);
     }

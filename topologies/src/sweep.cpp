@@ -29,7 +29,7 @@ struct ParameterKind {
     ValueType type;
     std::string_view key;  // the experiment key it sets; "" for the parameters with their own edit
     std::string_view meaning;
-    std::array<std::string_view, 3> choices{};  // for ValueType::choice
+    std::array<std::string_view, 4> choices{};  // for ValueType::choice
     long long lo = 0, hi = 0;                   // for ValueType::integer
 };
 
@@ -47,7 +47,7 @@ constexpr ParameterKind kinds[] = {
      "arms/armN_sinusoid.json (sets trajectory too)", {}, 1, 64},
     {"variant", "variant", ValueType::choice, "variants",
      "the one variant run (its entry of the base experiment if it has one, else its generated mapping)",
-     {"sequential", "prediction", "modified"}},
+     {"sequential", "prediction", "modified", "wavefront"}},
     {"boards", "boards", ValueType::integer, "platform",
      "the platform: N Fast9 boards, ../boards/fast9xN.json beside the experiment", {}, 1, 99},
     {"precision", "precision", ValueType::choice, "precision", "float or double", {"float", "double"}},
