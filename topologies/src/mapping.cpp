@@ -116,9 +116,10 @@ std::vector<std::size_t> generated_nodes(const MappingSpec& mapping, std::size_t
     const auto slots = generated_slots(variant, joints, order.size(), mapping.fold);
     if (!slots)
         throw mapping.where.error(fmt::format(
-            "the {} mapping of a {}-joint arm needs {} processors, platform \"{}\" has {}: cable a second board "
+            "the {} mapping of a {}-joint arm needs {} processors, platform \"{}\" has {}: cable {} board "
             "(see configs/boards/fast9x2.json) or set \"fold\": true to let tasks share processors",
-            to_string(variant), joints, processors_needed(variant, joints), platform.name, order.size()));
+            to_string(variant), joints, processors_needed(variant, joints), platform.name, order.size(),
+            platform.boards.size() == 1 ? "a second" : "another"));
     std::vector<std::size_t> nodes(task_count(joints));
     for (std::size_t t = 0; t < 2 * joints; ++t) nodes[t] = order[(*slots)[t]];
     const std::size_t host = platform.has_host ? platform.host_node() : order.front();
