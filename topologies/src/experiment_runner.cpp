@@ -63,6 +63,18 @@ M from_packet(const Packet<S>& p) {
     return dyn::unpack<M>(flat);
 }
 
+// Records a received message in its predictor history: the first sample's fills both slots (a
+// history at rest in that message, as dynamics::VariantRunner starts its own), later ones push.
+template <class M, class S>
+void record(dyn::History<M>& history, const Packet<S>& packet, std::size_t sample) {
+    const M m = from_packet<M>(packet);
+    if (sample == 0) {
+        history = dyn::History<M>::filled(m);
+    } else {
+        history.push(m);
+    }
+}
+
 std::size_t scalars_of(MessageKind kind) {
     switch (kind) {
         case MessageKind::host_to_forward: return dyn::HostToForward<double>::scalars;
@@ -492,14 +504,7 @@ private:
             const auto joint = from_packet<dyn::HostToForward<S>>(joint_packet);
             dyn::ForwardToForward<S> previous = dyn::base_frame<S>();
             if (from_previous) {
-                if (previous_sample) {
-                    const auto m = from_packet<dyn::ForwardToForward<S>>(previous_packet);
-                    if (*previous_sample == 0) {
-                        history = dyn::History<dyn::ForwardToForward<S>>::filled(m);
-                    } else {
-                        history.push(m);
-                    }
-                }
+                if (previous_sample) record(history, previous_packet, *previous_sample);
                 previous = exact(t) ? history.latest : dyn::predict(history, experiment_.predictor);
             }
             const sim::Cost work = exact(t) || !from_previous ? cost : cost + predict_cost;
@@ -547,27 +552,13 @@ private:
             co_await sim::par(std::move(inputs));
             stamp.inputs = kernel_.now();
 
-            if (own_sample) {
-                const auto m = from_packet<dyn::ForwardToBackward<S>>(own_packet);
-                if (*own_sample == 0) {
-                    own_history = dyn::History<dyn::ForwardToBackward<S>>::filled(m);
-                } else {
-                    own_history.push(m);
-                }
-            }
+            if (own_sample) record(own_history, own_packet, *own_sample);
             const dyn::ForwardToBackward<S> own_input = exact(t) || !is_predicted(own)
                                                             ? own_history.latest
                                                             : dyn::predict(own_history, experiment_.predictor);
             dyn::BackwardToBackward<S> next_input = dyn::tip_backward<S>();
             if (from_next) {
-                if (next_sample) {
-                    const auto m = from_packet<dyn::BackwardToBackward<S>>(next_packet);
-                    if (*next_sample == 0) {
-                        next_history = dyn::History<dyn::BackwardToBackward<S>>::filled(m);
-                    } else {
-                        next_history.push(m);
-                    }
-                }
+                if (next_sample) record(next_history, next_packet, *next_sample);
                 next_input = exact(t) ? next_history.latest : dyn::predict(next_history, experiment_.predictor);
             }
             const dyn::NextForwardToBackward<S> frame =
