@@ -4,7 +4,6 @@ add_library(tsim_kernel
   src/alt.cpp
   src/channel.cpp
   src/chrome_trace.cpp
-  src/event_queue.cpp
   src/kernel.cpp
   src/par.cpp
   src/recorder.cpp

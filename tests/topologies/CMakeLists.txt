@@ -2,3 +2,8 @@ tsim_add_test(test_topologies
   SOURCES json_reader_test.cpp board_test.cpp platform_test.cpp routing_test.cpp mapping_test.cpp
           experiment_test.cpp runner_test.cpp breakdown_test.cpp task_code_test.cpp
   LIBS tsim_runner tsim_sweep tsim_programs)
+
+# Every shipped experiment with the per-message and the per-byte link model (sim/README.md, "Link model").
+tsim_add_test(test_link_model
+  SOURCES link_model_experiments_test.cpp
+  LIBS tsim_runner tsim_sweep tsim_programs)

@@ -115,18 +115,18 @@ RunResult Kernel::run(Picoseconds until) {
         Action a;
         // Heap events due now were all scheduled before the ring's (anything scheduled for the
         // current time goes to the ring), so they run first: the (time, sequence) order holds.
-        if (!queue_.empty() && queue_.top().at == now_) {
+        if (!queue_.empty() && queue_.top().at() == now_) {
             a = queue_.pop().action;
         } else if (!ready_.empty()) {
             a = ready_.pop_front();
         } else if (!queue_.empty()) {
-            if (queue_.top().at > until) {
+            if (queue_.top().at() > until) {
                 now_ = until;
                 result.status = RunResult::Status::time_limit;
                 break;
             }
             const EventQueue::Event e = queue_.pop();
-            now_ = e.at;
+            now_ = e.at();
             a = e.action;
         } else {
             break;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "link_ahead.hpp"
+
 namespace tsim::sim {
 
 Link::Link(Kernel& kernel, const LinkTiming& timing, Picoseconds wire_latency, const std::array<EndName, 2>& names)
@@ -24,6 +26,18 @@ Link::Link(Kernel& kernel, const LinkTiming& timing, Picoseconds wire_latency, c
     }
 }
 
+Link::~Link() = default;
+
+Picoseconds Link::now() const noexcept { return clock_ ? clock_->now : kernel_.now(); }
+
+void Link::schedule(Picoseconds at, Action action) {
+    if (clock_) {
+        clock_->queue.push(at, action);
+    } else {
+        kernel_.schedule(at, action);
+    }
+}
+
 // --- wires ---------------------------------------------------------------------------------------
 
 void Link::Wire::request_data() {
@@ -37,8 +51,8 @@ void Link::Wire::request_ack() {
 }
 
 void Link::Wire::try_start() {
-    Kernel& k = link_->kernel_;
-    if (k.now() >= busy_until_) {
+    Link& l = *link_;
+    if (l.now() >= busy_until_) {
         // Acks first: an ack waiting behind a data packet would stall the other direction.
         if (ack_pending_) {
             ack_pending_ = false;
@@ -50,7 +64,7 @@ void Link::Wire::try_start() {
     }
     if ((ack_pending_ || data_pending_) && !free_event_) {
         free_event_ = true;
-        k.schedule(busy_until_, Action::call<&Wire::on_free>(*this));
+        l.schedule(busy_until_, Action::call<&Wire::on_free>(*this));
     }
 }
 
@@ -61,21 +75,21 @@ void Link::Wire::on_free() {
 
 void Link::start_data(int from) {
     auto& w = wires_[static_cast<std::size_t>(from)];
-    const Picoseconds now = kernel_.now();
+    const Picoseconds now = this->now();
     w.busy_until_ = now + timing_.data_packet;
     ++w.data_packets_;
     End& receiver = end(1 - from);
     receiver.waiting_byte_end_ = now + latency_ + timing_.data_packet;
-    kernel_.schedule(now + latency_ + timing_.ack_start, Action::call<&End::on_data_identified>(receiver));
+    schedule(now + latency_ + timing_.ack_start, Action::call<&End::on_data_identified>(receiver));
 }
 
 void Link::start_ack(int from) {
     auto& w = wires_[static_cast<std::size_t>(from)];
-    const Picoseconds now = kernel_.now();
+    const Picoseconds now = this->now();
     w.busy_until_ = now + timing_.ack_packet;
     ++w.ack_packets_;
     // The ack answers the data that the other end sent on the other wire.
-    kernel_.schedule(now + latency_ + timing_.ack_packet + timing_.ack_recognition,
+    schedule(now + latency_ + timing_.ack_packet + timing_.ack_recognition,
                      Action::call<&End::on_ack_recognised>(end(1 - from)));
 }
 
@@ -84,25 +98,29 @@ void Link::start_ack(int from) {
 void Link::End::start_output(std::size_t bytes, Action done, std::string_view label) {
     if (bytes == 0) throw std::logic_error("tsim::sim::Link: an output of zero bytes");
     if (output_busy()) throw std::logic_error("tsim::sim::Link: output started while the link's output engine is busy");
+    // This output will share the wires with a transfer the other way that was worked out ahead.
+    if (link_->ahead_of(1 - side_)) link_->materialise_ahead();
     out_remaining_ = bytes;
     out_done_ = done;
     out_label_ = label;
-    Kernel& k = link_->kernel_;
-    out_start_ = k.now();
-    k.schedule(k.now() + message_time_ + byte_time_, Action::call<&End::on_byte_fetched>(*this));
+    Link& l = *link_;
+    out_start_ = l.now();
+    l.schedule(l.now() + message_time_ + byte_time_, Action::call<&End::on_byte_fetched>(*this));
 }
 
 void Link::End::on_byte_fetched() { link_->wires_[static_cast<std::size_t>(side_)].request_data(); }
 
 void Link::End::on_ack_recognised() {
-    Kernel& k = link_->kernel_;
+    Link& l = *link_;
     if (--out_remaining_ == 0) {
-        if (recording_) k.recorder()->record(track_, Activity::transfer, out_start_, k.now(), out_label_);
+        if (recording_) l.kernel_.recorder()->record(track_, Activity::transfer, out_start_, l.now(), out_label_);
         out_done_();
         return;
     }
-    k.schedule(k.now() + byte_time_, Action::call<&End::on_byte_fetched>(*this));
+    if (!l.run_ahead(side_)) fetch_next();
 }
+
+void Link::End::fetch_next() { link_->schedule(link_->now() + byte_time_, Action::call<&End::on_byte_fetched>(*this)); }
 
 // --- input engine --------------------------------------------------------------------------------
 
@@ -112,7 +130,7 @@ void Link::End::start_input(std::size_t bytes, Action done) {
     in_unacked_ = bytes;
     in_done_ = done;
     // The first byte can be taken only after the per-message time (zero for a link engine).
-    room_at_ = std::max(room_at_, link_->kernel_.now() + message_time_);
+    room_at_ = std::max(room_at_, link_->now() + message_time_);
     try_ack();  // a byte may already be waiting in the buffer
 }
 
@@ -128,21 +146,21 @@ void Link::End::on_room() {
 
 void Link::End::try_ack() {
     if (!byte_waiting_ || in_unacked_ == 0) return;  // no byte, or nobody to take it: hold it
-    Kernel& k = link_->kernel_;
-    if (k.now() < room_at_) {
+    Link& l = *link_;
+    if (l.now() < room_at_) {
         if (!room_event_) {
             room_event_ = true;
-            k.schedule(room_at_, Action::call<&End::on_room>(*this));
+            l.schedule(room_at_, Action::call<&End::on_room>(*this));
         }
         return;
     }
     byte_waiting_ = false;
     link_->wires_[static_cast<std::size_t>(side_)].request_ack();
     // The byte goes to memory once it has fully arrived (and, if it was held, now).
-    room_at_ = std::max(k.now(), waiting_byte_end_) + byte_time_;
+    room_at_ = std::max(l.now(), waiting_byte_end_) + byte_time_;
     if (--in_unacked_ == 0) {
         in_completing_ = true;
-        k.schedule(room_at_, Action::call<&End::on_last_byte_stored>(*this));
+        l.schedule(room_at_, Action::call<&End::on_last_byte_stored>(*this));
     }
 }
 
