@@ -14,6 +14,8 @@ add_executable(tsim
   sweep_metrics.cpp
   cmd_commstime.cpp
   cmd_run.cpp
+  run_report_writers.cpp
+  time_option.cpp
   gantt_svg.cpp
   cmd_torques.cpp
   cmd_ops.cpp

@@ -15,13 +15,15 @@
 #include "command.hpp"
 #include "gantt_svg.hpp"
 #include "output_file.hpp"
+#include "run_report_writers.hpp"
+#include "time_option.hpp"
 #include "tsim/kernel/chrome_trace.hpp"
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/experiment.hpp"
 #include "tsim/runner/experiment_runner.hpp"
 #include "tsim/formats/robot_json.hpp"
+#include "tsim/runner/run_report.hpp"
 #include "tsim/runner/sequential_baseline.hpp"
-#include "tsim/sweep/sweep_table.hpp"
 
 namespace tsim::tools {
 
@@ -36,229 +38,28 @@ struct RunOptions {
     std::vector<std::string> settings;
     std::string format = "table";
     std::string csv, trace, gantt;
+    std::string from, to;  // the trace window, as simulated times with their units
 };
 
-struct Measured {
-    VariantRun run;
-    std::optional<double> speedup;
-};
-
-// Every variant is run twice: as the paper feeds it (host_fed) and free running.
-struct Outcome {
-    Measured host_fed, free_running;
-};
-
-double seconds(Picoseconds p) { return p.seconds(); }
-std::string us(Picoseconds p) { return fmt::format("{:.2f}", static_cast<double>(p.count()) / 1e6); }
-std::string us(const std::optional<Picoseconds>& p) { return p ? us(*p) : std::string("-"); }
-// The variant's name, with " double" when its mapping is double-buffered.
-std::string label(const VariantRun& r) {
-    return std::string(to_string(r.variant)) + (r.buffering == Buffering::double_ ? " double" : "");
+// The part of simulated time the trace and Gantt chart keep (--from, --to), checked before anything runs.
+sim::TimeWindow trace_window(const RunOptions& o) {
+    sim::TimeWindow window;
+    if (o.from.empty() && o.to.empty()) return window;
+    if (o.trace.empty() && o.gantt.empty())
+        throw InputError(o.from.empty() ? "--to" : "--from", "", "a trace window needs --trace or --gantt");
+    if (!o.from.empty()) window.from = parse_simulated_time(o.from, "--from");
+    if (!o.to.empty()) window.to = parse_simulated_time(o.to, "--to");
+    if (window.to <= window.from)
+        throw InputError("--to", "", fmt::format("the window ends ({}) before it begins (--from {})", o.to,
+                                                 o.from.empty() ? "0s" : o.from));
+    return window;
 }
-// The same as a file name part.
-std::string file_label(const VariantRun& r) {
-    return std::string(to_string(r.variant)) + (r.buffering == Buffering::double_ ? "-double" : "");
-}
-double ratio(const VariantRun& r) { return static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count()); }
 
 // FILE for one variant, FILE with ".VARIANT" before its extension when there are several.
 std::string output_path(const std::string& path, const VariantRun& r, std::size_t variants) {
     if (variants == 1) return path;
     const std::filesystem::path p(path);
-    return (p.parent_path() / (p.stem().string() + "." + file_label(r) + p.extension().string())).string();
-}
-
-// The JSON report, built with nlohmann::json (its names escaped, its numbers printed with the
-// fewest digits that read back to the same double) and keyed with the vocabulary of
-// tools/README.md, "Output fields": the sweep table's column names.
-using Json = nlohmann::ordered_json;
-
-Json time_json(const std::optional<Picoseconds>& p) { return p ? Json(p->seconds()) : Json(nullptr); }
-template <class T>
-Json optional_json(const std::optional<T>& v) { return v ? Json(*v) : Json(nullptr); }
-
-template <class Times>
-Json times_json(const Times& v) {
-    Json out = Json::array();
-    for (const auto& t : v) out.push_back(time_json(t));
-    return out;
-}
-
-Json use_json(const std::vector<UnitUse>& uses) {
-    Json out = Json::object();
-    for (const auto& u : uses) out[u.name] = u.utilisation;
-    return out;
-}
-
-Json components_json(const ComponentTimes& c) {
-    return {{"t_F_s", times_json(c.forward)},
-            {"t_B_s", times_json(c.backward)},
-            {"t_F_to_F_s", times_json(c.forward_to_forward)},
-            {"t_F_to_B_s", times_json(c.forward_to_backward)},
-            {"t_B_to_B_s", times_json(c.backward_to_backward)},
-            {"t_Fnext_to_B_s", times_json(c.next_forward_to_backward)},
-            {"t_host_to_F_s", times_json(c.host_to_forward)},
-            {"t_B_to_host_s", times_json(c.backward_to_host)}};
-}
-
-Json breakdown_json(const Breakdown& b) {
-    return {{"critical_processor", b.processor},
-            {"cpu_sharing_s", seconds(b.cpu_sharing)},
-            {"channel_instructions_s", seconds(b.channel_instructions)},
-            {"forwarding_s", seconds(b.forwarding)},
-            {"io_s", seconds(b.io)},
-            {"scheduling_s", seconds(b.scheduling)},
-            {"waiting_s", seconds(b.waiting)}};
-}
-
-// The keys one simulated run reports, host fed or free running, added to `out`.
-void add_run_json(Json& out, const Measured& m) {
-    const VariantRun& r = m.run;
-    out["feeding"] = to_string(r.feeding);
-    out["period_s"] = seconds(r.period);
-    out["formula_s"] = seconds(r.formula);
-    out["paper_formula_s"] = seconds(r.paper_formula);
-    out["ratio"] = ratio(r);
-    out["formula_joint"] = r.formula_joint;
-    out["latency_s"] = seconds(r.latency);
-    out["first_sample_s"] = seconds(r.first_sample);
-    out["startup"] = {{"first_tau_s", seconds(r.startup.first_tau)},
-                      {"samples_to_settle", optional_json(r.startup.samples_to_settle)},
-                      {"settle_cycle", optional_json(r.startup.cycle)},
-                      {"settled_at_s", time_json(r.startup.settled_at)}};
-    out["speedup"] = m.speedup ? Json(*m.speedup) : Json(nullptr);
-    out["efficiency"] = m.speedup ? Json(*m.speedup / static_cast<double>(r.processors)) : Json(nullptr);
-    out["steady_window_begin"] = r.window_begin;
-    out["steady_window_end"] = r.window_end;
-    out["simulated_s"] = seconds(r.end_time);
-    out["events"] = r.events;
-    out["components"] = components_json(r.components);
-    out["breakdown"] = breakdown_json(r.breakdown);
-    out["cpu_utilisation"] = use_json(r.cpus);
-    out["link_utilisation"] = use_json(r.links);
-    out["tau"] = r.tau.back();
-}
-
-std::string report_json(const Experiment& e, const std::vector<Outcome>& outcomes) {
-    const VariantRun& first = outcomes.front().host_fed.run;
-    Json out = {{"experiment", e.name},
-                {"robot", e.robot_path},
-                {"joints", first.tau.front().size()},
-                {"samples", first.samples},
-                {"dt_s", e.dt_s},
-                {"precision", to_string(e.precision)},
-                {"predictor", dynamics::name_of(e.predictor)},
-                {"variants", Json::array()}};
-    for (const auto& outcome : outcomes) {
-        const VariantRun& r = outcome.host_fed.run;
-        Json v = {{"variant", to_string(r.variant)},
-                  {"buffering", to_string(r.buffering)},
-                  {"platform", r.platform},
-                  {"processors", r.processors}};
-        add_run_json(v, outcome.host_fed);
-        v["host_io_s"] = seconds(r.period - outcome.free_running.run.period);
-        Json free_running = Json::object();
-        add_run_json(free_running, outcome.free_running);
-        v["free_running"] = std::move(free_running);
-        out["variants"].push_back(std::move(v));
-    }
-    return out.dump() + "\n";
-}
-
-std::string formula_text(Variant v, Buffering b) {
-    switch (v) {
-        case Variant::sequential: return "sum over i of t(F_i)+t(B_i)";
-        case Variant::prediction: return b == Buffering::double_ ? "max(t(F_i), t(F_i->F_i+1))" : "t(F_i)+t(F_i->F_i+1)";
-        case Variant::modified:
-        case Variant::wavefront: return "t(F_i)+t(B_i)";
-    }
-    return "";
-}
-
-// "K/C": K samples before the intervals repeat with a cycle of C samples.
-std::string startup_text(const Startup& s) {
-    return s.samples_to_settle ? fmt::format("{}/{}", *s.samples_to_settle, *s.cycle) : std::string("-");
-}
-
-std::string summary_rows(const std::vector<Outcome>& outcomes, Measured Outcome::*feeding) {
-    std::string out = fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", "variant",
-                                  "procs", "period", "formula", "ratio", "latency", "1st tau", "settle", "settled at",
-                                  "speedup", "effic.", "platform");
-    for (const auto& outcome : outcomes) {
-        const Measured& o = outcome.*feeding;
-        const VariantRun& r = o.run;
-        out += fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", label(r),
-                           r.processors, us(r.period), us(r.formula), ratio(r), us(r.latency), us(r.startup.first_tau),
-                           startup_text(r.startup), us(r.startup.settled_at),
-                           o.speedup ? fmt::format("{:.2f}", *o.speedup) : "-",
-                           o.speedup ? fmt::format("{:.2f}", *o.speedup / static_cast<double>(r.processors)) : "-",
-                           r.platform);
-    }
-    return out;
-}
-
-std::string details(const Measured& o) {
-    const VariantRun& r = o.run;
-    const ComponentTimes& c = r.components;
-    const Breakdown& b = r.breakdown;
-    std::string out = fmt::format("\n{}, {} (steady window: samples [{}, {}); formula {} at i = {})\n", label(r),
-                                  to_string(r.feeding), r.window_begin, r.window_end, formula_text(r.variant, r.buffering),
-                                  r.formula_joint);
-    out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "i", "t(F_i)", "t(B_i)", "F->F+1", "F->B",
-                       "B+1->B", "F+1->B", r.feeding == Feeding::host_fed ? "host->F" : "src->F",
-                       r.feeding == Feeding::host_fed ? "B->host" : "B->sink");
-    for (std::size_t i = 0; i < c.forward.size(); ++i)
-        out += fmt::format("  {:>3} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", i + 1, us(c.forward[i]),
-                           us(c.backward[i]), us(c.forward_to_forward[i]), us(c.forward_to_backward[i]),
-                           us(c.backward_to_backward[i]), us(c.next_forward_to_backward[i]), us(c.host_to_forward[i]),
-                           us(c.backward_to_host[i]));
-    out += fmt::format("  period - formula = {} on {}: CPU sharing {} + channel instructions {} + forwarding {} + "
-                       "I/O {} + scheduling {} + waiting {}\n",
-                       us(r.period - r.formula), b.processor, us(b.cpu_sharing), us(b.channel_instructions),
-                       us(b.forwarding), us(b.io), us(b.scheduling), us(b.waiting));
-    out += "  CPU utilisation:";
-    for (const auto& u : r.cpus) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
-    out += "\n  link utilisation:";
-    for (const auto& u : r.links) out += fmt::format(" {} {:.0f}%", u.name, 100 * u.utilisation);
-    out += "\n  tau (last sample):";
-    for (const double t : r.tau.back()) out += fmt::format(" {:.6g}", t);
-    return out + "\n";
-}
-
-std::string report_table(const Experiment& e, const std::vector<Outcome>& outcomes) {
-    const VariantRun& first = outcomes.front().host_fed.run;
-    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor (times in microseconds)\n",
-                                  e.name, first.tau.front().size(), first.samples, e.dt_s, to_string(e.precision),
-                                  dynamics::name_of(e.predictor));
-    out += "\nhost fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)\n";
-    out += summary_rows(outcomes, &Outcome::host_fed);
-    out += "\nfree running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)\n";
-    out += summary_rows(outcomes, &Outcome::free_running);
-    out += "\nhost I/O (host-fed period - free-running period):";
-    for (const auto& o : outcomes)
-        out += fmt::format(" {} {}", label(o.host_fed.run), us(o.host_fed.run.period - o.free_running.run.period));
-    out += "\n";
-    for (const auto& o : outcomes) out += details(o.host_fed) + details(o.free_running);
-    return out;
-}
-
-// The CSV: the JSON's names (the sweep table's columns), numbers in the same shortest form.
-std::string report_csv(const std::vector<Outcome>& outcomes) {
-    const auto number = [](double v) { return format_number(v); };
-    std::string out = "variant,platform,processors,period_s,formula_s,ratio,latency_s,first_sample_s,speedup,efficiency,"
-                      "feeding,samples_to_settle,settled_at_s,buffering\n";
-    for (const auto& outcome : outcomes)
-        for (const Measured* o : {&outcome.host_fed, &outcome.free_running}) {
-            const VariantRun& r = o->run;
-            out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(to_string(r.variant)),
-                               csv_field(r.platform), r.processors, number(seconds(r.period)), number(seconds(r.formula)),
-                               number(ratio(r)), number(seconds(r.latency)), number(seconds(r.first_sample)),
-                               o->speedup ? number(*o->speedup) : "",
-                               o->speedup ? number(*o->speedup / static_cast<double>(r.processors)) : "", to_string(r.feeding),
-                               r.startup.samples_to_settle ? std::to_string(*r.startup.samples_to_settle) : "",
-                               r.startup.settled_at ? number(r.startup.settled_at->seconds()) : "", to_string(r.buffering));
-        }
-    return out;
+    return (p.parent_path() / (p.stem().string() + "." + variant_label(r.variant, r.buffering, "-") + p.extension().string())).string();
 }
 
 // A deadlock (SimulatedDeadlock) leaves through main, which reports it with exit code 3.
@@ -275,44 +76,49 @@ int run(const RunOptions& o) {
     const dynamics::Robot robot = load_robot(e.robot_path);
     const HardwareSet hardware = load_hardware(e);
     const std::size_t samples = o.samples.value_or(e.samples);
+    const sim::TimeWindow window = trace_window(o);
 
     // Open every output first: a bad path is reported before minutes of simulation.
     std::optional<OutputFile> csv;
     if (!o.csv.empty()) csv.emplace(o.csv);
 
-    std::vector<Outcome> outcomes;
-    std::vector<Picoseconds> host_fed, free_running;
-    // The interval recorder runs only for the trace and Gantt chart (of the host-fed run).
+    // Every variant is run twice: as the paper feeds it (host_fed) and free running. The interval
+    // recorder runs only for the trace and Gantt chart (of the host-fed run).
     const bool record = !o.trace.empty() || !o.gantt.empty();
+    std::vector<VariantRun> host_fed, free_running;
+    std::vector<Picoseconds> host_fed_periods, free_running_periods;
     for (const auto& v : e.variants) {
-        outcomes.push_back({{run_variant(e, v, robot, hardware, samples, Feeding::host_fed, record), std::nullopt},
-                            {run_variant(e, v, robot, hardware, samples, Feeding::free_running), std::nullopt}});
-        host_fed.push_back(outcomes.back().host_fed.run.period);
-        free_running.push_back(outcomes.back().free_running.run.period);
+        host_fed.push_back(run_variant(e, v, robot, hardware, samples, Feeding::host_fed, record, window));
+        free_running.push_back(run_variant(e, v, robot, hardware, samples, Feeding::free_running));
+        host_fed_periods.push_back(host_fed.back().period);
+        free_running_periods.push_back(free_running.back().period);
     }
     // Speedup against the sequential version fed the same way.
-    const Picoseconds host_fed_baseline = sequential_baseline(e, host_fed, robot, hardware, samples, Feeding::host_fed);
-    const Picoseconds free_baseline = sequential_baseline(e, free_running, robot, hardware, samples, Feeding::free_running);
-    for (auto& oc : outcomes) {
-        oc.host_fed.speedup = speedup(host_fed_baseline, oc.host_fed.run.period);
-        oc.free_running.speedup = speedup(free_baseline, oc.free_running.run.period);
+    const Picoseconds host_fed_baseline = sequential_baseline(e, host_fed_periods, robot, hardware, samples, Feeding::host_fed);
+    const Picoseconds free_baseline =
+        sequential_baseline(e, free_running_periods, robot, hardware, samples, Feeding::free_running);
+    RunReport report{run_report_header(e, host_fed.front().tau.front().size(), host_fed.front().samples), {}};
+    for (std::size_t k = 0; k < host_fed.size(); ++k) {
+        const MeasuredRun runs[] = {{&host_fed[k], speedup(host_fed_baseline, host_fed[k].period)},
+                                    {&free_running[k], speedup(free_baseline, free_running[k].period)}};
+        report.variants.push_back(variant_report(runs));
     }
 
     std::vector<std::unique_ptr<OutputFile>> files;
     // The trace and Gantt chart are those of the host-fed run.
-    for (const auto& outcome : outcomes) {
-        const Measured& oc = outcome.host_fed;
+    for (const VariantRun& r : host_fed) {
         if (!o.trace.empty()) {
-            files.push_back(std::make_unique<OutputFile>(output_path(o.trace, oc.run, outcomes.size())));
-            sim::write_chrome_trace(oc.run.recording, files.back()->stream());
+            files.push_back(std::make_unique<OutputFile>(output_path(o.trace, r, host_fed.size())));
+            sim::write_chrome_trace(r.recording, files.back()->stream());
         }
         if (!o.gantt.empty()) {
-            files.push_back(std::make_unique<OutputFile>(output_path(o.gantt, oc.run, outcomes.size())));
-            files.back()->stream() << gantt_svg(oc.run.recording, fmt::format("{}: {} on {}", e.name, label(oc.run), oc.run.platform));
+            files.push_back(std::make_unique<OutputFile>(output_path(o.gantt, r, host_fed.size())));
+            const std::string title = fmt::format("{}: {} on {}", e.name, variant_label(r.variant, r.buffering), r.platform);
+            files.back()->stream() << gantt_svg(r.recording, title);
         }
     }
-    if (csv) csv->stream() << report_csv(outcomes);
-    const std::string text = o.format == "json" ? report_json(e, outcomes) : report_table(e, outcomes);
+    if (csv) csv->stream() << report_csv(report);
+    const std::string text = o.format == "json" ? report_json(report) : report_table(report);
     if (csv) csv->commit();
     for (auto& f : files) f->commit();
     std::fputs(text.c_str(), stdout);
@@ -336,6 +142,10 @@ void register_run(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--csv", o->csv, "also write one CSV row per variant to FILE");
     cmd->add_option("--trace", o->trace, "write the Chrome trace of each variant (FILE, or FILE.VARIANT with several)");
     cmd->add_option("--gantt", o->gantt, "write an SVG Gantt chart per processor and link of each variant");
+    cmd->add_option("--from", o->from, "trace and Gantt chart: keep only intervals that end after this simulated time,\n"
+                                       "a number and its unit (s, ms, us, ns, ps), e.g. 2ms or 150us (default: 0)");
+    cmd->add_option("--to", o->to, "trace and Gantt chart: keep only intervals that begin before this simulated time,\n"
+                                   "e.g. 2.5ms (default: the end of the run); memory grows with the window, not the run");
     cmd->callback([&runner, o] { runner = [o] { return run(*o); }; });
 }
 

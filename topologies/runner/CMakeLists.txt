@@ -3,6 +3,7 @@
 add_library(tsim_runner
   src/experiment_runner.cpp
   src/measurement.cpp
+  src/run_report.cpp
   src/sequential_baseline.cpp
   src/task_code.cpp
   src/task_timing.cpp

@@ -28,7 +28,7 @@ TrackId Recorder::add_track(TrackKind kind, std::string_view name, std::string_v
 }
 
 void Recorder::record(TrackId track, Activity activity, Picoseconds begin, Picoseconds end, std::string_view label) {
-    if (end <= begin) return;
+    if (end <= begin || !window_.overlaps(begin, end)) return;
     std::uint32_t& last = last_label_[track];
     if (last == no_label || labels_[last] != label) {
         auto it = label_ids_.find(label);

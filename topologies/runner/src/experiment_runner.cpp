@@ -68,7 +68,7 @@ template <class S>
 class Simulation {
 public:
     Simulation(const Experiment& e, const VariantSpec& v, const dyn::Robot& robot, const HardwareSet& hw,
-               std::size_t samples, Feeding feeding, bool record)
+               std::size_t samples, Feeding feeding, bool record, sim::TimeWindow window)
         : experiment_(e),
           variant_(v),
           feeding_(feeding),
@@ -79,7 +79,8 @@ public:
           counts_(dyn::count_link_operations(robot, e.predictor)),
           trajectory_(open_trajectory(e.trajectory_path, robot.joints())),
           graph_(link_graph(v.platform)),
-          placement_(place_tasks(v.mapping, joints_, v.platform, graph_)) {
+          placement_(place_tasks(v.mapping, joints_, v.platform, graph_)),
+          recording_(window) {
         if (record) kernel_.set_recorder(&recording_);
         network_ = std::make_unique<sim::Network>(kernel_, network_spec(v.platform, hw));
         measurement_ = std::make_unique<Measurement>(kernel_, *network_, joints_, samples_, window_first(samples_, startup_),
@@ -365,13 +366,12 @@ private:
 
 }  // namespace
 
-std::string_view to_string(Feeding feeding) { return feeding == Feeding::host_fed ? "host_fed" : "free_running"; }
-
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
-                       const HardwareSet& hardware, std::size_t samples, Feeding feeding, bool record) {
+                       const HardwareSet& hardware, std::size_t samples, Feeding feeding, bool record,
+                       sim::TimeWindow window) {
     if (samples < 4) throw InputError("--samples", "", fmt::format("at least 4 samples are needed to see a steady state, got {}", samples));
-    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples, feeding, record).run();
-    return Simulation<double>(experiment, variant, robot, hardware, samples, feeding, record).run();
+    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples, feeding, record, window).run();
+    return Simulation<double>(experiment, variant, robot, hardware, samples, feeding, record, window).run();
 }
 
 }  // namespace tsim::topologies

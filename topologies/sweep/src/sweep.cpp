@@ -58,6 +58,12 @@ constexpr ParameterKind kinds[] = {
     {"dt", "dt_s", ValueType::positive_number, "dt_s", "the sample period in seconds"},
     {"predictor", "predictor", ValueType::choice, "predictor", "hold or linear", {"hold", "linear"}},
     {"samples", "samples", ValueType::integer, "samples", "the number of samples", {}, 1, 1'000'000},
+    {"buffering", "buffering", ValueType::choice, "variants",
+     "every variant's mapping single- or double-buffered (an inline mapping; after the variant is chosen)",
+     {"single", "double"}},
+    {"feeding", "feeding", ValueType::choice, "",
+     "how the samples are fed: host_fed (the paper's scheme) or free_running (no host traffic)",
+     {"host_fed", "free_running"}},
 };
 
 const ParameterKind* find_kind(std::string_view name) {
@@ -212,6 +218,23 @@ std::uint64_t fnv1a(std::string_view text) {
     return h;
 }
 
+// Every variant's mapping with this buffering: a bare variant name becomes its entry with the
+// generated mapping it stands for (experiment.hpp), a mapping file cannot be edited here.
+void set_buffering(json& doc, const json& value) {
+    auto variants = doc.find("variants");
+    if (variants == doc.end() || !variants->is_array()) return;  // read_experiment says what is wrong
+    for (json& v : *variants) {
+        if (v.is_string()) v = json{{"variant", v}};
+        if (!v.is_object()) continue;
+        if (!v.contains("mapping")) v["mapping"] = json{{"generate", v.value("variant", json())}};
+        json& mapping = v["mapping"];
+        if (!mapping.is_object())
+            throw InputError("", "", fmt::format("the {} variant's mapping is a file; buffering varies only inline mappings",
+                                                 v.value("variant", json()).dump()));
+        mapping["buffering"] = value;
+    }
+}
+
 // Writes one parameter's value into an experiment document.
 void apply_parameter(json& doc, const SweepParameter& p, const json& value) {
     const auto set = [&](std::string_view key, const json& v) { apply_setting(doc, key, v.dump()); };
@@ -224,6 +247,7 @@ void apply_parameter(json& doc, const SweepParameter& p, const json& value) {
         return set("trajectory", fs::absolute(files[1]).lexically_normal().string());
     }
     if (kind.name == "boards") return set(kind.key, json(fmt::format("fast9x{}", value.get<long long>())));
+    if (kind.name == "buffering") return set_buffering(doc, value);
     if (kind.name == "variant") {
         // Keep the base experiment's entry for this variant (its mapping, its platform) if it has one.
         json entry = value;
@@ -254,14 +278,23 @@ SweepRun Sweep::run(std::size_t index) const {
     r.file = experiment_file;
     r.experiment = experiment;
     r.value_of = value_indices(index);
-    for (std::size_t p = 0; p < parameters.size(); ++p) {
+    // The buffering edits the variants the other parameters (`variant`) chose: it goes last.
+    const auto apply = [&](std::size_t p) {
         try {
             apply_parameter(r.experiment, parameters[p], parameters[p].values[r.value_of[p]]);
         } catch (const InputError& e) {
             // The edit's key went through a value that is not an object: the parameter's fault.
             throw parameters[p].where.error(e.message());
         }
+    };
+    for (std::size_t p = 0; p < parameters.size(); ++p) {
+        if (parameters[p].name == "feeding")
+            r.feeding = parameters[p].values[r.value_of[p]] == "free_running" ? Feeding::free_running : Feeding::host_fed;
+        else if (parameters[p].name != "buffering")
+            apply(p);
     }
+    for (std::size_t p = 0; p < parameters.size(); ++p)
+        if (parameters[p].name == "buffering") apply(p);
     return r;
 }
 
@@ -362,7 +395,8 @@ Sweep load_sweep(const std::string& path) {
 std::string describe_sweep_parameters() {
     std::string out;
     for (const auto& k : kinds)
-        out += fmt::format("  {:16} column {:18} {} (sets {})\n", k.name, k.column, k.meaning, k.key);
+        out += fmt::format("  {:16} column {:18} {}{}\n", k.name, k.column, k.meaning,
+                           k.key.empty() ? "" : fmt::format(" (sets {})", k.key));
     out += fmt::format("  {:16} column {:18} {}\n", "set:KEY", "KEY", "any experiment key, as tsim run --set KEY=VALUE");
     return out;
 }

@@ -40,21 +40,33 @@ struct Interval {
     std::uint32_t label;  // index into labels(): what was computed, waited on or transferred
 };
 
+// The part of simulated time a recorder keeps: the intervals that overlap [from, to), whole (not
+// clipped), so that memory grows with the window, not with the run. The default is the whole run.
+struct TimeWindow {
+    Picoseconds from = Picoseconds::zero();
+    Picoseconds to = Picoseconds::max();
+    constexpr bool overlaps(Picoseconds begin, Picoseconds end) const noexcept { return end > from && begin < to; }
+};
+
 class Recorder {
 public:
+    explicit Recorder(TimeWindow window = {}) : window_(window) {}
     TrackId add_track(TrackKind kind, std::string_view name, std::string_view group);
-    // Records [begin, end) on a track. Empty intervals are dropped.
+    // Records [begin, end) on a track. Empty intervals and those outside the window are dropped
+    // (their labels are not kept either).
     void record(TrackId track, Activity activity, Picoseconds begin, Picoseconds end, std::string_view label = {});
 
     const std::vector<Track>& tracks() const noexcept { return tracks_; }
     const std::vector<Interval>& intervals() const noexcept { return intervals_; }
     const std::vector<std::string>& labels() const noexcept { return labels_; }
     const std::string& label(const Interval& i) const { return labels_[i.label]; }
+    const TimeWindow& window() const noexcept { return window_; }
 
     // Total length of the intervals of one activity on one track.
     Picoseconds total(TrackId track, Activity activity) const;
 
 private:
+    TimeWindow window_;
     std::vector<Track> tracks_;
     std::vector<Interval> intervals_;
     std::vector<std::string> labels_;

@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "tsim/dynamics/robot.hpp"
+#include "tsim/kernel/recorder.hpp"
 #include "tsim/formats/experiment.hpp"
 #include "tsim/network/platform_network.hpp"
 #include "tsim/runner/variant_run.hpp"
@@ -39,12 +40,13 @@ public:
 // Runs one variant of an experiment for `samples` samples (at least 4: the steady window needs
 // samples after the start-up), fed by the host (the paper's scheme) or free running (variant_run.hpp).
 // With `record`, every interval of every process, CPU and link is kept in VariantRun::recording
-// (for --trace and --gantt; memory grows with the run); without, nothing is, and every reported
-// quantity is accumulated as the run goes.
+// (for --trace and --gantt), or only those that overlap `window` (memory then grows with the
+// window, not the run); without, nothing is, and every reported quantity is accumulated as the
+// run goes.
 // Throws InputError for a mapping that does not fit the robot or platform, SimulatedDeadlock if
 // the run deadlocks.
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
                        const HardwareSet& hardware, std::size_t samples, Feeding feeding = Feeding::host_fed,
-                       bool record = false);
+                       bool record = false, sim::TimeWindow window = {});
 
 }  // namespace tsim::topologies

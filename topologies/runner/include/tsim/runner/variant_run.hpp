@@ -12,6 +12,7 @@
 
 #include "tsim/kernel/recorder.hpp"
 #include "tsim/kernel/time.hpp"
+#include "tsim/formats/feeding.hpp"
 #include "tsim/formats/mapping.hpp"
 
 namespace tsim::topologies {
@@ -46,14 +47,6 @@ struct UnitUse {
     std::string name;
     double utilisation = 0;
 };
-
-// How the samples enter and leave the network. host_fed is the paper's scheme: the host sends each
-// sample's q, q', q'' over its link adapter and collects tau. free_running models the network's own
-// steady state without the host: the known trajectory is a table in each F_i transputer's memory,
-// read by a source process that offers joint i's sample over an internal channel, and a sink process
-// on B_i's transputer takes tau_i; no byte crosses the host link.
-enum class Feeding { host_fed, free_running };
-std::string_view to_string(Feeding feeding);
 
 // Start-up, the phase in which the pipelines fill: the time from the first q leaving its source to
 // the first sample's last tau arriving, and how many samples pass before the intervals between

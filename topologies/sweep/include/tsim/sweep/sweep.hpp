@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tsim/formats/feeding.hpp"
 #include "tsim/formats/location.hpp"
 
 namespace tsim::topologies {
@@ -33,13 +34,16 @@ struct SweepAxis {
     std::size_t size = 0;
 };
 
-// One run: its index, each parameter's value (parallel to Sweep::parameters), and the experiment it
-// runs, to be read with read_experiment(experiment, file).
+// One run: its index, each parameter's value (parallel to Sweep::parameters), the experiment it
+// runs, to be read with read_experiment(experiment, file), and how its samples are fed (the
+// `feeding` parameter: the one that is not an edit of the experiment but picks which of
+// `tsim run`'s two runs of each variant the row reports).
 struct SweepRun {
     std::size_t index = 0;
     std::vector<std::size_t> value_of;  // value index of each parameter
     nlohmann::json experiment;
     std::string file;  // the file relative paths in `experiment` are relative to
+    Feeding feeding = Feeding::host_fed;
 };
 
 struct Sweep {

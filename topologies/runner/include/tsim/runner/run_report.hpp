@@ -1,0 +1,80 @@
+#pragma once
+// The run report: what `tsim run` and `tsim sweep` say of an experiment's runs, as one value built
+// once from the VariantRuns. Every figure is a named, typed field whose name carries its unit (the
+// vocabulary of tools/README.md, "Output fields"): the `tsim run` table, its JSON and CSV and the
+// sweep's rows are written from these fields by small writers (tools/tsim/run_report_writers.hpp),
+// so a figure is computed and named in one place.
+//
+// To add a header field (a property of the whole experiment, e.g. its implementation): push one
+// ReportField in run_report_header() where the JSON should list it; the JSON writes every header
+// field, a sweep or CSV column is one name in that writer's column list.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "tsim/formats/experiment.hpp"
+#include "tsim/kernel/time.hpp"
+#include "tsim/runner/variant_run.hpp"
+
+namespace tsim::topologies {
+
+// A time per joint (index 0 is joint 1), nothing where it was not measured.
+using JointTimes = std::vector<std::optional<sim::Picoseconds>>;
+
+// Nothing (not measured, not defined), a time, a count, a real number (a ratio, a fraction), a
+// text, times per joint, units' utilisations, or numbers per joint (torques).
+using ReportValue = std::variant<std::monostate, sim::Picoseconds, std::uint64_t, double, std::string, JointTimes,
+                                 std::vector<UnitUse>, std::vector<double>>;
+
+struct ReportField {
+    std::string name;   // with its unit: "period_s", "ratio", "samples_to_settle"
+    std::string group;  // the JSON object it is nested in ("startup", "components", "breakdown"); "" at the top
+    ReportValue value;
+};
+
+// The fields of one run, host fed or free running, in the order the JSON writes them.
+struct RunRow {
+    Feeding feeding = Feeding::host_fed;
+    std::vector<ReportField> fields;
+};
+
+// One variant of the experiment: what it is (variant, buffering, platform, processors) and its runs.
+struct VariantReport {
+    Variant variant = Variant::sequential;
+    Buffering buffering = Buffering::single;
+    std::vector<ReportField> identity;
+    std::vector<RunRow> runs;
+};
+
+struct RunReport {
+    std::vector<ReportField> header;  // experiment, robot, joints, samples, dt_s, precision, predictor
+    std::vector<VariantReport> variants;
+};
+
+// A VariantRun measured against the sequential baseline fed the same way (nothing: no baseline).
+struct MeasuredRun {
+    const VariantRun* run = nullptr;
+    std::optional<double> speedup;
+};
+
+// The variant's name, with "double" after `separator` when its mapping is double-buffered.
+std::string variant_label(Variant variant, Buffering buffering, std::string_view separator = " ");
+
+std::vector<ReportField> run_report_header(const Experiment& experiment, std::size_t joints, std::size_t samples);
+// `runs` are one variant's runs, each fed its own way; they share its identity.
+VariantReport variant_report(std::span<const MeasuredRun> runs);
+
+// The field of that name among `fields` (std::logic_error if there is none: a writer's bug).
+const ReportValue& field(std::span<const ReportField> fields, std::string_view name);
+template <class T>
+const T& field_as(std::span<const ReportField> fields, std::string_view name) {
+    return std::get<T>(field(fields, name));
+}
+
+}  // namespace tsim::topologies
