@@ -32,7 +32,7 @@ Picoseconds Link::now() const noexcept { return clock_ ? clock_->now : kernel_.n
 
 void Link::schedule(Picoseconds at, Action action) {
     if (clock_) {
-        clock_->queue.push(at, action);
+        clock_->push(at, action);
     } else {
         kernel_.schedule(at, action);
     }
@@ -98,7 +98,7 @@ void Link::start_ack(int from) {
 void Link::End::start_output(std::size_t bytes, Action done, std::string_view label) {
     if (bytes == 0) throw std::logic_error("tsim::sim::Link: an output of zero bytes");
     if (output_busy()) throw std::logic_error("tsim::sim::Link: output started while the link's output engine is busy");
-    // This output will share the wires with a transfer the other way that was worked out ahead.
+    // This output may share the wires with a transfer the other way that was worked out ahead.
     if (link_->ahead_of(1 - side_)) link_->materialise_ahead();
     out_remaining_ = bytes;
     out_done_ = done;
@@ -108,7 +108,11 @@ void Link::End::start_output(std::size_t bytes, Action done, std::string_view la
     l.schedule(l.now() + message_time_ + byte_time_, Action::call<&End::on_byte_fetched>(*this));
 }
 
-void Link::End::on_byte_fetched() { link_->wires_[static_cast<std::size_t>(side_)].request_data(); }
+void Link::End::on_byte_fetched() {
+    // The first packet of an output that meets a transfer the other way worked out ahead.
+    if (link_->ahead_of(1 - side_)) link_->materialise_ahead();
+    link_->wires_[static_cast<std::size_t>(side_)].request_data();
+}
 
 void Link::End::on_ack_recognised() {
     Link& l = *link_;

@@ -2,17 +2,20 @@
 //
 // When the sender has recognised an acknowledge and has bytes left, and the receiver is waiting
 // for exactly those bytes while the other direction is idle and no packet or event of the link is
-// pending, the rest of the transfer depends on nothing outside the link. A private copy of the
-// link then runs the same per-byte code (link.cpp) on a private queue, up to the receiver's
-// acknowledge of the last byte: the moment the per-byte model schedules the two completions (the
-// sender's recognition of that acknowledge, the receiver's storing of the byte). One kernel event
-// at that moment takes the copy's state and schedules the completions in the order the copy did,
-// so the kernel sees the completions at the per-byte times and scheduled at the per-byte moment.
-// The only thing that can disturb such a transfer is an output from the receiving end (its
-// packets would share the wires): that output first brings the per-byte state up to now from the
-// copy and schedules its pending events in the kernel, and the transfer goes on per byte.
-// The events the copy ran are added to the kernel's count, so a report's event count is the
-// per-byte model's too.
+// pending, the rest of the transfer depends on nothing outside the link: one chain of events, each
+// scheduling the next (a byte fetched, its data packet started, perhaps after the wire is free,
+// identified by the receiver, acknowledged, perhaps after its buffer is free, the acknowledge
+// recognised, the next byte fetched). plan_transfer follows that chain by the rules of link.cpp
+// with the same parameters, without events, up to the receiver's acknowledge of the last byte:
+// the moment at which the per-byte model schedules the two completions (the sender's recognition
+// of that acknowledge, the receiver's storing of the byte). One kernel event at that moment takes
+// the worked-out state and schedules the completions in the per-byte order at the per-byte times.
+// The only thing that can disturb such a transfer is an output from the receiving end (its packets
+// would share the wires): that output first replays the transfer per byte up to now on a private
+// copy of the link (the very code of link.cpp, on a private queue), takes the copy's state, puts
+// its pending events into the kernel, and the transfer goes on per byte.
+// The events the per-byte model would have run are added to the kernel's count, so a report's
+// event count is the per-byte model's too.
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
@@ -26,16 +29,6 @@ namespace {
 // A completion never runs in a copy (the copy stops before it): it would wake a real process.
 void completion_in_copy(void*) {
     throw std::logic_error("tsim::sim::Link: a completion ran in a copy working a transfer out ahead");
-}
-
-// Runs the copy's next event; false if there is none.
-bool step(EventQueue& queue, Picoseconds& now, std::uint64_t& executed) {
-    if (queue.empty()) return false;
-    const EventQueue::Event e = queue.pop();
-    now = e.at();
-    ++executed;
-    e.action();
-    return true;
 }
 
 }  // namespace
@@ -65,14 +58,19 @@ void Link::start_copy(int sender, Picoseconds at) {
         copy.ends_[side].out_done_ = copy.ends_[side].in_done_ = Action{completion_in_copy, nullptr};
         copy.ends_[side].recording_ = false;
     }
-    h.clock.queue.clear();
+    h.clock.pending.clear();
     h.clock.now = at;
     h.clock.executed = 0;
+    h.clock.next_sequence = 0;
     copy.ends_[static_cast<std::size_t>(sender)].fetch_next();
 }
 
+// The rest of the transfer is then one chain of events, each scheduling the next; it is followed
+// here by the rules of link.cpp (each step names the code it follows), without events. Where the
+// chain leaves what these steps cover (an acknowledge finding its wire busy), the per-byte model
+// goes on.
 bool Link::run_ahead(int sender) {
-    if (timing_.model != LinkModel::per_message || clock_) return false;
+    if (timing_.model != LinkModel::per_message || clock_ || (ahead_ && ahead_->active)) return false;
     const End& out = ends_[static_cast<std::size_t>(sender)];
     const End& in = ends_[static_cast<std::size_t>(1 - sender)];
     if (in.output_busy() || in.in_unacked_ != out.out_remaining_ || in.byte_waiting_ || in.room_event_ ||
@@ -80,19 +78,48 @@ bool Link::run_ahead(int sender) {
         return false;
     for (const Wire& w : wires_)
         if (w.data_pending_ || w.ack_pending_ || w.free_event_) return false;
+    link_ahead::Plan p;
+    p.bytes = out.out_remaining_;
+    Picoseconds recognised = now();
+    Picoseconds data_free = wires_[static_cast<std::size_t>(sender)].busy_until_;
+    Picoseconds ack_free = wires_[static_cast<std::size_t>(1 - sender)].busy_until_;
+    Picoseconds room = in.room_at_;
+    for (std::size_t byte = 1;; ++byte) {
+        const Picoseconds fetched = recognised + out.byte_time_;  // End::fetch_next
+        ++p.events;                                               // End::on_byte_fetched
+        Picoseconds start = fetched;
+        if (fetched < data_free) {  // Wire::try_start: busy; Wire::on_free when it is free
+            start = data_free;
+            ++p.events;
+        }
+        data_free = start + timing_.data_packet;  // Link::start_data
+        p.last_byte_end = start + latency_ + timing_.data_packet;
+        const Picoseconds identified = start + latency_ + timing_.ack_start;
+        ++p.events;  // End::on_data_identified
+        Picoseconds ack = identified;
+        if (identified < room) {  // End::try_ack: no room yet; End::on_room when there is
+            ack = room;
+            ++p.events;
+        }
+        if (ack < ack_free) return false;
+        p.last_ack = ack;
+        ack_free = ack + timing_.ack_packet;  // Link::start_ack
+        recognised = ack + latency_ + timing_.ack_packet + timing_.ack_recognition;
+        room = std::max(ack, p.last_byte_end) + in.byte_time_;  // End::try_ack
+        if (byte == p.bytes) break;
+        ++p.events;  // End::on_ack_recognised with bytes left
+    }
+    p.output_done = recognised;
+    p.input_done = room;
+    p.data_wire_free = data_free;
+    p.ack_wire_free = ack_free;
     if (!ahead_) ahead_ = std::make_unique<Ahead>(*this);
     Ahead& h = *ahead_;
-    start_copy(sender, now());
-    const End& copy_in = h.copy->ends_[static_cast<std::size_t>(1 - sender)];
-    while (!copy_in.in_completing_)
-        if (!step(h.clock.queue, h.clock.now, h.clock.executed)) return false;
-    // Left: the two completions, nothing else (else the per-byte model goes on as usual).
-    if (h.clock.queue.size() != 2) return false;
+    h.plan = p;
     h.active = true;
     h.sender = sender;
     h.started = now();
-    h.events = h.clock.executed;
-    h.finish = kernel_.start_timer(h.clock.now, Action::call<&Link::finish_ahead>(*this));
+    h.finish = kernel_.start_timer(p.last_ack, Action::call<&Link::finish_ahead>(*this));
     return true;
 }
 
@@ -126,11 +153,11 @@ void Link::take_transfer_state(int sender) {
 // on the real wire or end.
 void Link::schedule_copy_events() {
     Ahead& h = *ahead_;
-    std::vector<EventQueue::Event> pending;
-    while (!h.clock.queue.empty()) pending.push_back(h.clock.queue.pop());
+    std::vector<Clock::Pending> pending = h.clock.pending;
+    h.clock.pending.clear();
     std::sort(pending.begin(), pending.end(),
-              [](const EventQueue::Event& a, const EventQueue::Event& b) { return a.sequence() < b.sequence(); });
-    for (const EventQueue::Event& e : pending) {
+              [](const Clock::Pending& a, const Clock::Pending& b) { return a.sequence < b.sequence; });
+    for (const Clock::Pending& e : pending) {
         Action a = e.action;
         bool found = false;
         for (std::size_t side = 0; side < 2; ++side) {
@@ -143,32 +170,66 @@ void Link::schedule_copy_events() {
             }
         }
         if (!found) throw std::logic_error("tsim::sim::Link: an event of a copy that is not on its wires or ends");
-        kernel_.schedule(e.at(), a);
+        kernel_.schedule(e.at, a);
     }
 }
 
 void Link::finish_ahead() {
     Ahead& h = *ahead_;
     h.active = false;
-    take_transfer_state(h.sender);
-    schedule_copy_events();
-    // This one event stood for the per-byte events from the start to the last acknowledge.
-    kernel_.count_model_events(static_cast<std::int64_t>(h.events) - 1);
+    const link_ahead::Plan& p = h.plan;
+    // The state after the last acknowledge, as Link::start_data, Link::start_ack and End::try_ack
+    // leave it.
+    Wire& data_wire = wires_[static_cast<std::size_t>(h.sender)];
+    data_wire.busy_until_ = p.data_wire_free;
+    data_wire.data_packets_ += p.bytes;
+    Wire& ack_wire = wires_[static_cast<std::size_t>(1 - h.sender)];
+    ack_wire.busy_until_ = p.ack_wire_free;
+    ack_wire.ack_packets_ += p.bytes;
+    End& out = ends_[static_cast<std::size_t>(h.sender)];
+    out.out_remaining_ = 1;
+    End& in = ends_[static_cast<std::size_t>(1 - h.sender)];
+    in.in_unacked_ = 0;
+    in.in_completing_ = true;
+    in.waiting_byte_end_ = p.last_byte_end;
+    in.room_at_ = p.input_done;
+    // The completions, in the order End::try_ack schedules them.
+    kernel_.schedule(p.output_done, Action::call<&End::on_ack_recognised>(out));
+    kernel_.schedule(p.input_done, Action::call<&End::on_last_byte_stored>(in));
+    // This one event stood for the per-byte events from the plan to the last acknowledge.
+    kernel_.count_model_events(static_cast<std::int64_t>(p.events) - 1);
 }
 
+// Called twice. First from the receiving end's start_output, before it takes effect: its first
+// packet can reach a wire only once its first byte is fetched; if that comes after the transfer's
+// last acknowledge, nothing is disturbed, otherwise the finish is called off. Then from that
+// fetch (End::on_byte_fetched), before the packet is requested: the copy replays the transfer per
+// byte from its start up to now, the events due now among them only if they were scheduled before
+// the output started (the fetch itself was scheduled then, so the per-byte model runs those before
+// it and the later ones after it); the real link takes the copy's state and its pending events,
+// and the transfer goes on per byte.
 void Link::materialise_ahead() {
     Ahead& h = *ahead_;
+    if (!h.disturbed) {
+        const End& other = ends_[static_cast<std::size_t>(1 - h.sender)];
+        if (now() + other.message_time_ + other.byte_time_ > h.plan.last_ack) return;
+        h.disturbed = true;
+        h.disturbed_at = now();
+        kernel_.cancel_timer(h.finish);
+        return;
+    }
     h.active = false;
-    kernel_.cancel_timer(h.finish);
-    // The real link's state of the transfer has not changed since it started: run the copy again
-    // from there up to now (events due now included: they only touch this transfer's engines and
-    // wires, which the new output reaches only after its fetch).
+    h.disturbed = false;
     start_copy(h.sender, h.started);
-    const Picoseconds t = kernel_.now();
-    while (!h.clock.queue.empty() && h.clock.queue.top().at() <= t) step(h.clock.queue, h.clock.now, h.clock.executed);
+    const Picoseconds t = now();
+    while (!h.clock.pending.empty()) {
+        const Clock::Pending& next = *h.clock.earliest();
+        if (next.at > t || (next.at == t && next.scheduled >= h.disturbed_at)) break;
+        h.clock.step();
+    }
     take_transfer_state(h.sender);
     schedule_copy_events();
-    // The copy's events ran in the per-byte model; the cancelled finish will run as an event it
+    // The copy's events ran in the per-byte model; the called-off finish will run as an event it
     // did not have.
     kernel_.count_model_events(static_cast<std::int64_t>(h.clock.executed) - 1);
 }
