@@ -7,11 +7,13 @@
 # asserted in a test.
 #   NEW=build/tools/tsim/tsim OLD=../old/build/tools/tsim/tsim bash tools/bench/run_bench.sh
 # Environment: NEW (default build/tools/tsim/tsim), OLD (optional: without it only NEW runs),
+# OLD_DIR (the folder the old binary runs in, for its own configs/; default the current one),
 # REPEATS (default 3), and the commands' arguments as lines of RUNS (default: the default job at
 # 1000 and 10000 samples).
 set -euo pipefail
 NEW=${NEW:-build/tools/tsim/tsim}
 OLD=${OLD:-}
+OLD_DIR=${OLD_DIR:-.}
 REPEATS=${REPEATS:-3}
 RUNS=${RUNS:-"run configs/experiments/fast9_puma560.json --samples 1000
 run configs/experiments/fast9_puma560.json --samples 10000"}
@@ -26,9 +28,10 @@ while IFS= read -r args; do
   for name in "${binaries[@]}"; do : > "$scratch/$name"; done
   for _ in $(seq "$REPEATS"); do
     for name in "${binaries[@]}"; do
-      bin=$NEW; [ "$name" = old ] && bin=$OLD
+      bin=$(realpath "$NEW"); dir=.
+      [ "$name" = old ] && { bin=$(realpath "$OLD"); dir=$OLD_DIR; }
       # shellcheck disable=SC2086
-      /usr/bin/time -f "%U %S %M" -o "$scratch/one" "$bin" $args > /dev/null
+      (cd "$dir" && /usr/bin/time -f "%U %S %M" -o "$scratch/one" "$bin" $args > /dev/null)
       awk '{ printf "%.2f %d\n", $1 + $2, $3 }' "$scratch/one" >> "$scratch/$name"
     done
   done
