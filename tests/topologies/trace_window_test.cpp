@@ -1,6 +1,7 @@
 // The trace window (tsim run --from/--to): a recorder given a window keeps exactly the intervals of
 // the whole recording that overlap it, each whole, checked on a real run against the unwindowed
 // recording of the same run (an independent path: the same events, filtered after the fact).
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -40,7 +41,11 @@ TEST_CASE("a windowed recording holds the whole recording's intervals that overl
     REQUIRE(!expected.empty());
     CHECK(expected.size() < whole.recording.intervals().size() / 2);
     CHECK(rows(windowed.recording, sim::TimeWindow{}) == expected);
-    CHECK(windowed.recording.tracks().size() == whole.recording.tracks().size());
+    // One track per kind, name and group: a process spawned again under its name has its track.
+    std::set<std::tuple<sim::TrackKind, std::string, std::string>> names;
+    for (const auto& t : whole.recording.tracks()) names.emplace(t.kind, t.name, t.group);
+    CHECK(windowed.recording.tracks().size() == names.size());
+    CHECK(names.size() < whole.recording.tracks().size());
     // Some kept intervals stick out of the window: they are kept whole, not clipped.
     bool sticks_out = false;
     for (const auto& i : windowed.recording.intervals())

@@ -41,22 +41,26 @@ std::string gantt_svg(const sim::Recorder& recording, const std::string& title) 
     int rows = 0;
     for (std::size_t t = 0; t < recording.tracks().size(); ++t)
         if (recording.tracks()[t].kind != sim::TrackKind::process) row[t] = rows++;
-    sim::Picoseconds end;
+    // A window's chart starts at the window (--from), intervals that began before it cut there.
+    const sim::Picoseconds origin = recording.window().from;
+    sim::Picoseconds end = origin;
     for (const auto& iv : recording.intervals()) end = std::max(end, iv.end);
-    const double scale = end.count() > 0 ? chart_width / static_cast<double>(end.count()) : 0;
+    const double scale = end > origin ? chart_width / static_cast<double>((end - origin).count()) : 0;
     const double height = top + row_height * rows + 30;
+    const std::string from = origin > sim::Picoseconds::zero() ? fmt::format("{:.3f}", origin.seconds() * 1e3) : "0";
     std::string out = fmt::format(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" font-size=\"11\">\n"
-        "<text x=\"4\" y=\"16\" font-size=\"13\">{} (0 .. {:.3f} ms; blue compute, red scheduler, green link transfer)</text>\n",
-        label_width + chart_width + 10, height, escape(title), end.seconds() * 1e3);
+        "<text x=\"4\" y=\"16\" font-size=\"13\">{} ({} .. {:.3f} ms; blue compute, red scheduler, green link transfer)</text>\n",
+        label_width + chart_width + 10, height, escape(title), from, end.seconds() * 1e3);
     for (std::size_t t = 0; t < recording.tracks().size(); ++t)
         if (row[t] >= 0)
             out += fmt::format("<text x=\"4\" y=\"{:.1f}\">{}</text>\n", top + row_height * row[t] + 12,
                                escape(recording.tracks()[t].name));
     for (const auto& iv : recording.intervals()) {
         if (row[iv.track] < 0) continue;
-        const double x = label_width + static_cast<double>(iv.begin.count()) * scale;
-        const double w = std::max(0.2, static_cast<double>((iv.end - iv.begin).count()) * scale);
+        const sim::Picoseconds begin = std::max(iv.begin, origin);
+        const double x = label_width + static_cast<double>((begin - origin).count()) * scale;
+        const double w = std::max(0.2, static_cast<double>((iv.end - begin).count()) * scale);
         out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.1f}\" width=\"{:.2f}\" height=\"{:.1f}\" fill=\"{}\"><title>{}</title></rect>\n",
                            x, top + row_height * row[iv.track] + 2, w, row_height - 4, colour(iv.activity),
                            escape(recording.label(iv)));

@@ -38,7 +38,12 @@ void write_chrome_trace(const Recorder& recorder, std::ostream& out) {
         out << e.dump();
     };
     std::vector<bool> group_named(group_ids.size() + 1, false);
+    // A window's trace names only the tracks that have an interval in it: most of a long run's
+    // processes have none there.
+    std::vector<bool> used(recorder.tracks().size(), recorder.window().whole());
+    for (const Interval& iv : recorder.intervals()) used[iv.track] = true;
     for (std::size_t i = 0; i < recorder.tracks().size(); ++i) {
+        if (!used[i]) continue;
         const Track& t = recorder.tracks()[i];
         const int pid = pid_of_track[i];
         if (!group_named[static_cast<std::size_t>(pid)]) {

@@ -22,6 +22,13 @@ std::string_view to_string(Activity a) noexcept {
 }
 
 TrackId Recorder::add_track(TrackKind kind, std::string_view name, std::string_view group) {
+    if (!window_.whole()) {
+        std::string key(1, static_cast<char>(kind));
+        key.append(name).push_back('\0');
+        key.append(group);
+        const auto [it, added] = track_ids_.emplace(std::move(key), static_cast<TrackId>(tracks_.size()));
+        if (!added) return it->second;
+    }
     tracks_.push_back(Track{kind, std::string(name), std::string(group)});
     last_label_.push_back(no_label);
     return static_cast<TrackId>(tracks_.size() - 1);

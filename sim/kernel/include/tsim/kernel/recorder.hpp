@@ -46,11 +46,15 @@ struct TimeWindow {
     Picoseconds from = Picoseconds::zero();
     Picoseconds to = Picoseconds::max();
     constexpr bool overlaps(Picoseconds begin, Picoseconds end) const noexcept { return end > from && begin < to; }
+    constexpr bool whole() const noexcept { return from == Picoseconds::zero() && to == Picoseconds::max(); }
 };
 
 class Recorder {
 public:
     explicit Recorder(TimeWindow window = {}) : window_(window) {}
+    // A new track; in a window's recorder, the track already added with the same kind, name and
+    // group (a long run spawns a process per sample and message under a few hundred names, so a
+    // track per process would grow with the run).
     TrackId add_track(TrackKind kind, std::string_view name, std::string_view group);
     // Records [begin, end) on a track. Empty intervals and those outside the window are dropped
     // (their labels are not kept either).
@@ -81,6 +85,7 @@ private:
         std::size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
     };
     std::unordered_map<std::string, std::uint32_t, LabelHash, std::equal_to<>> label_ids_;
+    std::unordered_map<std::string, TrackId> track_ids_;  // kind, name and group -> track; windowed only
 };
 
 }  // namespace tsim::sim
