@@ -1,5 +1,8 @@
 #include "tsim/runner/run_report.hpp"
 
+#include <initializer_list>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace tsim::topologies {
@@ -17,27 +20,25 @@ ReportValue optional_value(const std::optional<T>& v) {
 
 JointTimes joint_times(const std::vector<Picoseconds>& v) { return {v.begin(), v.end()}; }
 
+// The fields of one JSON group, in order.
+void add_group(std::vector<ReportField>& f, const std::string& group,
+               std::initializer_list<std::pair<std::string, ReportValue>> values) {
+    for (const auto& [name, value] : values) f.push_back({name, group, value});
+}
+
 void add_components(std::vector<ReportField>& f, const ComponentTimes& c) {
-    const auto add = [&](std::string name, JointTimes times) { f.push_back({std::move(name), "components", std::move(times)}); };
-    add("t_F_s", joint_times(c.forward));
-    add("t_B_s", joint_times(c.backward));
-    add("t_F_to_F_s", c.forward_to_forward);
-    add("t_F_to_B_s", c.forward_to_backward);
-    add("t_B_to_B_s", c.backward_to_backward);
-    add("t_Fnext_to_B_s", c.next_forward_to_backward);
-    add("t_host_to_F_s", c.host_to_forward);
-    add("t_B_to_host_s", c.backward_to_host);
+    add_group(f, "components",
+              {{"t_F_s", joint_times(c.forward)}, {"t_B_s", joint_times(c.backward)},
+               {"t_F_to_F_s", c.forward_to_forward}, {"t_F_to_B_s", c.forward_to_backward},
+               {"t_B_to_B_s", c.backward_to_backward}, {"t_Fnext_to_B_s", c.next_forward_to_backward},
+               {"t_host_to_F_s", c.host_to_forward}, {"t_B_to_host_s", c.backward_to_host}});
 }
 
 void add_breakdown(std::vector<ReportField>& f, const Breakdown& b) {
-    const auto add = [&](std::string name, ReportValue v) { f.push_back({std::move(name), "breakdown", std::move(v)}); };
-    add("critical_processor", b.processor);
-    add("cpu_sharing_s", b.cpu_sharing);
-    add("channel_instructions_s", b.channel_instructions);
-    add("forwarding_s", b.forwarding);
-    add("io_s", b.io);
-    add("scheduling_s", b.scheduling);
-    add("waiting_s", b.waiting);
+    add_group(f, "breakdown",
+              {{"critical_processor", b.processor}, {"cpu_sharing_s", b.cpu_sharing},
+               {"channel_instructions_s", b.channel_instructions}, {"forwarding_s", b.forwarding},
+               {"io_s", b.io}, {"scheduling_s", b.scheduling}, {"waiting_s", b.waiting}});
 }
 
 RunRow run_row(const MeasuredRun& m) {
