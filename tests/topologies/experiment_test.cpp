@@ -71,7 +71,7 @@ TEST_CASE("an experiment reads its variants, platform and mappings", "[experimen
     CHECK(e.robot_path == (s.dir / "robot.json").string());
     CHECK(e.trajectory_path == (s.dir / "trajectory.json").string());
     CHECK(e.predictor == tsim::dynamics::Predictor::hold);
-    CHECK(e.code.fp_stores_per_operation == 0.5);
+    CHECK(e.code.fpu_stack_registers == 3);
 }
 
 TEST_CASE("hardware overrides replace existing values and reject unknown ones", "[experiment]") {
@@ -111,9 +111,10 @@ TEST_CASE("an experiment outside configs/ takes the built-in hardware files and 
     CHECK(e.hardware.at("cpu").path == "[built-in]/configs/hardware/t805.json");
     CHECK(e.hardware.at("code_model").path == "[built-in]/configs/hardware/code_model.json");
     CHECK_FALSE(e.hardware.at("cpu").named);
-    // The shipped code model's estimates (configs/hardware/code_model.json).
-    CHECK(e.code.fp_stores_per_operation == 0.5);
-    CHECK(e.code.calls_per_task == 1);
+    // The shipped code generator parameters (configs/hardware/code_model.json): the T805's
+    // three-register FPU stack; the default implementation is the paper's general routine.
+    CHECK(e.code.fpu_stack_registers == 3);
+    CHECK(e.implementation == Implementation::general);
 }
 
 TEST_CASE("a hardware file beside the experiment overrides the built-in one", "[experiment][built-in]") {
@@ -122,7 +123,7 @@ TEST_CASE("a hardware file beside the experiment overrides the built-in one", "[
     fs::create_directories(s.dir / "hardware");
     fs::copy_file(source_path("configs/hardware/code_model.json"), s.dir / "hardware" / "code_model.json");
     auto text = nlohmann::json::parse(std::ifstream(s.dir / "hardware" / "code_model.json"));
-    text["calls_per_task"]["value"] = 3;
+    text["fpu_stack_registers"]["value"] = 4;
     std::ofstream(s.dir / "hardware" / "code_model.json") << text.dump();
     auto j = base_experiment();
     j.erase("hardware");
@@ -132,7 +133,7 @@ TEST_CASE("a hardware file beside the experiment overrides the built-in one", "[
     fs::copy_file(source_path("configs/boards/fast9.json"), s.dir / "sub" / "fast9.json");
     const Experiment e = read_experiment(load_json_file(path), path);
     CHECK(e.hardware.at("code_model").path == (s.dir / "hardware" / "code_model.json").string());
-    CHECK(e.code.calls_per_task == 3);
+    CHECK(e.code.fpu_stack_registers == 4);
     CHECK(e.hardware.at("cpu").path == "[built-in]/configs/hardware/t805.json");
 }
 
@@ -150,7 +151,7 @@ TEST_CASE("an experiment names a platform like a board", "[experiment][built-in]
 TEST_CASE("an inline code model in an experiment is an error pointing at the hardware file", "[experiment]") {
     Scratch s("inline_code_model");
     auto j = base_experiment();
-    j["code_model"] = {{"fp_loads_per_operation", {{"value", 1}}}};
+    j["code_model"] = {{"fpu_stack_registers", {{"value", 4}}}};
     CHECK(error_of([&] { read_text(s, j); }).find("e.json: /code_model: the code model is a hardware file") != std::string::npos);
 }
 

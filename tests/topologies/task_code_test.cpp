@@ -23,6 +23,11 @@ tsim::sim::CpuParameters t805() {
     return tsim::topologies::load_cpu_parameters(std::string(TSIM_SOURCE_DIR) + "/configs/hardware/t805.json");
 }
 
+// The shipped code generator parameters: a three-register FPU stack (T805 datasheet).
+tsim::topologies::CodeModel code_model() {
+    return tsim::topologies::load_code_model(std::string(TSIM_SOURCE_DIR) + "/configs/hardware/code_model.json");
+}
+
 // Records expressions into a graph; inputs are numbered in the order of their first use.
 struct Recording {
     OpRecorder recorder;
@@ -64,7 +69,7 @@ TEST_CASE("a dot product loads six operands, multiplies three times, adds twice 
     const Counted m2 = x[2] * y[2];
     const Counted d = s1 + m2;
     r.output(d);
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false);
+    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
     // Hand-derived: inputs x0 y0 x1 y1 x2 y2 at words 0, 2, ..., 10 behind the input pointer; the
     // first operand needs no ldnlp; the sum (three registers deep) is evaluated left to right.
     const std::vector<Opcode> expected{
@@ -99,7 +104,7 @@ TEST_CASE("a 3x3 matrix product needs prefixes for the operands beyond word 15",
             c(i, j) = s + m2;
             r.output(c(i, j));
         }
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false);
+    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
     // Hand-derived: 9 dot products as above. 18 inputs (indices 0-17, words 0-34), each loaded 3
     // times; words 16 and beyond (indices 8-17) take one pfix: 30; non-zero words: 17 x 3 = 51
     // ldnlp. 9 outputs at words 0-16: 8 ldnlp, one pfix (word 16).
@@ -123,7 +128,7 @@ TEST_CASE("an expression deeper than the FPU stack spills one operand to the wor
     const Counted right = ef + gh;
     const Counted x = left * right;
     r.output(x);
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false);
+    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
     // Both factors need three registers: the right one is computed first and stored in the first
     // temporary (workspace word 4, after the three pointers), the left one computed, the right
     // one reloaded.
@@ -144,7 +149,7 @@ TEST_CASE("a subtraction whose right operand is deeper reverses the FPU stack", 
     const Counted bc = b * c;
     const Counted x = a - bc;
     r.output(x);
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false);
+    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
     // b*c needs two registers, a one: b*c first, then a, fprev, fpsub (FB - FA = a - bc). Input
     // leaves are numbered by first use in the graph: b word 0, c word 2, a word 4.
     const std::vector<Opcode> expected{Op::ldl, Op::fpldnl, Op::ldl, Op::ldnlp, Op::fpldnl, Op::fpmul,
@@ -159,7 +164,7 @@ TEST_CASE("the cycle total is the sum over the generated sequence, by row and by
     r.output(s / a);
     r.output(cos(b));
     const auto cpu = t805();
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, true);
+    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, true, code_model());
     std::int64_t sum = 0;
     for (const auto& in : code.instructions) sum += tsim::topologies::instruction_cycles(in.op, db, cpu);
     const auto t = tsim::topologies::time_code(code, cpu);

@@ -113,6 +113,7 @@ void table_block(std::string& out, const char* title, const std::array<Quantity,
 struct CyclesOptions {
     bool enabled = false;
     std::string cpu = "configs/hardware/t805.json";
+    std::string code_model = "configs/hardware/code_model.json";
     std::string precision = "double";
 };
 
@@ -124,7 +125,11 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
     const std::vector<dynamics::LinkCounts> links = dynamics::count_link_operations(robot, predictor, &link_graphs);
     const dynamics::LinkCounts general = dynamics::count_general_link(predictor, &general_graphs);
     std::optional<sim::CpuParameters> cpu;
-    if (cycles.enabled) cpu = topologies::load_cpu_parameters(topologies::locate("", cycles.cpu));
+    std::optional<topologies::CodeModel> code;
+    if (cycles.enabled) {
+        cpu = topologies::load_cpu_parameters(topologies::locate("", cycles.cpu));
+        code = topologies::load_code_model(topologies::locate("", cycles.code_model));
+    }
     const sim::Precision precision =
         cycles.precision == "single" ? sim::Precision::single_precision : sim::Precision::double_precision;
     const TaskCounts pf = paper_forward(), pb = paper_backward();
@@ -142,7 +147,7 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
                              {"general", link_counts_json(general)},
                              {"links", std::move(items)}};
         Json full = report;
-        if (cpu) full["cycles"] = cycles_json({*cpu, precision, general_graphs, link_graphs});
+        if (cpu) full["cycles"] = cycles_json({*cpu, *code, precision, general_graphs, link_graphs});
         out = full.dump() + "\n";
     } else {
         out = fmt::format(
@@ -169,7 +174,7 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
         pline("F<-F", &dynamics::LinkCounts::predict_forward_input);
         pline("B<-B", &dynamics::LinkCounts::predict_backward_input);
         pline("B<-F (2N)", &dynamics::LinkCounts::predict_own_forward_input);
-        if (cpu) out += cycles_text({*cpu, precision, general_graphs, link_graphs});
+        if (cpu) out += cycles_text({*cpu, *code, precision, general_graphs, link_graphs});
     }
     std::fputs(out.c_str(), stdout);
     return exit_ok;
@@ -197,6 +202,7 @@ void register_ops(CLI::App& app, CommandRunner& runner) {
     cmd->add_flag("--cycles", o->cycles.enabled,
                   "also the processor cycles of the generated T805 code, per Table 1 row and instruction class");
     cmd->add_option("--cpu", o->cycles.cpu, "CPU parameter file for --cycles")->capture_default_str();
+    cmd->add_option("--code-model", o->cycles.code_model, "code generator's parameter file for --cycles")->capture_default_str();
     cmd->add_option("--precision", o->cycles.precision, "floating-point precision for --cycles")
         ->check(CLI::IsMember({"single", "double"}))
         ->capture_default_str();

@@ -148,6 +148,7 @@ std::string report_json(const Experiment& e, const std::vector<Outcome>& outcome
                 {"dt_s", e.dt_s},
                 {"precision", to_string(e.precision)},
                 {"predictor", dynamics::name_of(e.predictor)},
+                {"implementation", to_string(e.implementation)},
                 {"variants", Json::array()}};
     for (const auto& outcome : outcomes) {
         const VariantRun& r = outcome.host_fed.run;
@@ -227,9 +228,9 @@ std::string details(const Measured& o) {
 
 std::string report_table(const Experiment& e, const std::vector<Outcome>& outcomes) {
     const VariantRun& first = outcomes.front().host_fed.run;
-    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor (times in microseconds)\n",
+    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor, {} implementation (times in microseconds)\n",
                                   e.name, first.tau.front().size(), first.samples, e.dt_s, to_string(e.precision),
-                                  dynamics::name_of(e.predictor));
+                                  dynamics::name_of(e.predictor), to_string(e.implementation));
     out += "\nhost fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)\n";
     out += summary_rows(outcomes, &Outcome::host_fed);
     out += "\nfree running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)\n";
@@ -243,10 +244,10 @@ std::string report_table(const Experiment& e, const std::vector<Outcome>& outcom
 }
 
 // The CSV: the JSON's names (the sweep table's columns), numbers in the same shortest form.
-std::string report_csv(const std::vector<Outcome>& outcomes) {
+std::string report_csv(const Experiment& e, const std::vector<Outcome>& outcomes) {
     const auto number = [](double v) { return format_number(v); };
     std::string out = "variant,platform,processors,period_s,formula_s,ratio,latency_s,first_sample_s,speedup,efficiency,"
-                      "feeding,samples_to_settle,settled_at_s,buffering\n";
+                      "feeding,samples_to_settle,settled_at_s,buffering,implementation\n";
     for (const auto& outcome : outcomes)
         for (const Measured* o : {&outcome.host_fed, &outcome.free_running}) {
             const VariantRun& r = o->run;
@@ -257,6 +258,8 @@ std::string report_csv(const std::vector<Outcome>& outcomes) {
                                o->speedup ? number(*o->speedup / static_cast<double>(r.processors)) : "", to_string(r.feeding),
                                r.startup.samples_to_settle ? std::to_string(*r.startup.samples_to_settle) : "",
                                r.startup.settled_at ? number(r.startup.settled_at->seconds()) : "", to_string(r.buffering));
+            out.back() = ',';  // the experiment's implementation closes the row
+            out += fmt::format("{}\n", to_string(e.implementation));
         }
     return out;
 }
@@ -311,7 +314,7 @@ int run(const RunOptions& o) {
             files.back()->stream() << gantt_svg(oc.run.recording, fmt::format("{}: {} on {}", e.name, label(oc.run), oc.run.platform));
         }
     }
-    if (csv) csv->stream() << report_csv(outcomes);
+    if (csv) csv->stream() << report_csv(e, outcomes);
     const std::string text = o.format == "json" ? report_json(e, outcomes) : report_table(e, outcomes);
     if (csv) csv->commit();
     for (auto& f : files) f->commit();

@@ -16,7 +16,7 @@ using topologies::CodeCycles;
 
 // The code of one task, with its call and loop overhead (one run per sample).
 CodeCycles task_cycles(const OpGraph& g, const OpsCycles& c) {
-    return topologies::time_code(topologies::generate_task_code(g, c.precision, true), c.cpu);
+    return topologies::time_code(topologies::generate_task_code(g, c.precision, true, c.code), c.cpu);
 }
 
 double microseconds(std::int64_t cycles, const sim::CpuParameters& cpu) {

@@ -7,12 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "tsim/dynamics/operation_graph.hpp"
+#include "tsim/formats/code_model.hpp"
 #include "tsim/t805/cpu_parameters.hpp"
 
 namespace tsim::tools {
 
 struct OpsCycles {
     const sim::CpuParameters& cpu;
+    const topologies::CodeModel& code;
     sim::Precision precision;
     const dynamics::LinkGraphs& general;
     const std::vector<dynamics::LinkGraphs>& links;

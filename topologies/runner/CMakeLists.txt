@@ -5,6 +5,7 @@ add_library(tsim_runner
   src/measurement.cpp
   src/sequential_baseline.cpp
   src/task_code.cpp
+  src/task_programs.cpp
   src/task_timing.cpp
 )
 target_include_directories(tsim_runner PUBLIC include)

@@ -166,6 +166,9 @@ HardwarePart read_hardware_part(const JsonReader& r, const std::string& file, st
 }
 
 std::string_view to_string(Precision precision) { return precision == Precision::single ? "float" : "double"; }
+std::string_view to_string(Implementation implementation) {
+    return implementation == Implementation::general ? "general" : "specialised";
+}
 
 Experiment read_experiment(const nlohmann::json& document, const std::string& file) {
     Experiment exp;
@@ -209,6 +212,14 @@ Experiment read_experiment(const nlohmann::json& document, const std::string& fi
         exp.predictor = dynamics::Predictor::linear;
     } else {
         throw predictor.error(fmt::format("expected \"hold\" or \"linear\", got \"{}\"", predictor.as_string()));
+    }
+    if (const auto implementation = r.find("implementation")) {
+        if (implementation->as_string() == "specialised") {
+            exp.implementation = Implementation::specialised;
+        } else if (implementation->as_string() != "general") {
+            throw implementation->error(
+                fmt::format("expected \"general\" or \"specialised\", got \"{}\"", implementation->as_string()));
+        }
     }
     r.finish();
     return exp;

@@ -3,7 +3,6 @@
 #include "tsim/runner/experiment_runner.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,11 +12,11 @@
 #include "cpu_role.hpp"
 #include "measurement.hpp"
 #include "packet.hpp"
+#include "task_programs.hpp"
 #include "transport.hpp"
 #include "tsim/dynamics/backward_task.hpp"
 #include "tsim/dynamics/forward_task.hpp"
 #include "tsim/dynamics/link_model.hpp"
-#include "tsim/dynamics/operation_counts.hpp"
 #include "tsim/dynamics/variants.hpp"
 #include "tsim/formats/trajectory_file.hpp"
 #include "tsim/kernel/kernel.hpp"
@@ -32,25 +31,6 @@ namespace {
 
 using sim::Picoseconds;
 using namespace runner_detail;
-
-sim::Cost task_cost(const dyn::OpCounts& ops, const CodeModel& code, sim::Precision precision, bool with_task_overhead) {
-    sim::Cost c;
-    c.precision = precision;
-    c.fp_mul = static_cast<std::int64_t>(ops.mul);
-    c.fp_add = static_cast<std::int64_t>(ops.add);
-    c.fp_div = static_cast<std::int64_t>(ops.div);
-    c.fp_sqrt = static_cast<std::int64_t>(ops.sqrt);
-    c.fp_sin = static_cast<std::int64_t>(ops.sin);
-    c.fp_cos = static_cast<std::int64_t>(ops.cos);
-    const double arithmetic = static_cast<double>(ops.mul + ops.add + ops.div + ops.sqrt);
-    c.fp_load = std::llround(code.fp_loads_per_operation * arithmetic);
-    c.fp_store = std::llround(code.fp_stores_per_operation * arithmetic);
-    if (with_task_overhead) {
-        c.call = code.calls_per_task;
-        c.loop = code.loops_per_task;
-    }
-    return c;
-}
 
 // What a process placed on a transputer spends its CPU time on: the account it is spawned with
 
@@ -76,7 +56,7 @@ public:
           samples_(samples),
           startup_(Transport<S>::predicts(v.variant) ? dyn::startup_samples(e.predictor) : 0),
           model_(dyn::make_robot_model<S>(robot)),
-          counts_(dyn::count_link_operations(robot, e.predictor)),
+          code_(link_code(robot, e)),
           trajectory_(open_trajectory(e.trajectory_path, robot.joints())),
           graph_(link_graph(v.platform)),
           placement_(place_tasks(v.mapping, joints_, v.platform, graph_)) {
@@ -129,16 +109,12 @@ private:
     sim::Process send(Logical& c, Packet<S> p, std::size_t t) { return transport_->send(c, std::move(p), t); }
     sim::Process receive(Logical& c, Packet<S>& into, std::size_t t) { return transport_->receive(c, into, t); }
     sim::Transputer& cpu_of(TaskId task) { return network_->transputer(placement_.node_of_task[task_index(task, joints_)]); }
-    sim::Precision precision() const {
-        return experiment_.precision == Precision::single ? sim::Precision::single_precision : sim::Precision::double_precision;
-    }
-    sim::Cost cost_of(const dyn::OpCounts& ops, bool with_task_overhead) const {
-        return task_cost(ops, experiment_.code, precision(), with_task_overhead);
-    }
-    // The task computes `work` on its CPU; its CPU time is measured from the cycle table.
-    auto compute(sim::Transputer& cpu, TaskId task, std::size_t t, const sim::Cost& work) {
-        measurement_->computed(task_index(task, joints_), t, cpu.parameters().cycles_to_time(cpu.parameters().cycles(work)));
-        return cpu.compute(work);
+    // Cycles of a task's generated code on the CPU that runs it (timed once per process).
+    static std::int64_t cycles_of(const TaskCode& code, const sim::Transputer& cpu) { return time_code(code, cpu.parameters()).total; }
+    // The task computes for `cycles` on its CPU, the time its generated code takes.
+    auto compute(sim::Transputer& cpu, TaskId task, std::size_t t, std::int64_t cycles) {
+        measurement_->computed(task_index(task, joints_), t, cpu.parameters().cycles_to_time(cycles));
+        return cpu.compute_cycles(cycles);
     }
 
     sim::Process forward_process(std::size_t i) {
@@ -150,8 +126,8 @@ private:
         Logical& to_backward = channel(MessageKind::forward_to_backward, self, TaskId{TaskKind::backward, i + 1});
         Logical* to_previous_backward =
             i > 0 ? &channel(MessageKind::next_forward_to_backward, self, TaskId{TaskKind::backward, i}) : nullptr;
-        const sim::Cost cost = cost_of(counts_[i].forward.total(), true);
-        const sim::Cost predict_cost = cost_of(counts_[i].predict_forward_input, false);
+        const std::int64_t cost = cycles_of(code_[i].forward, cpu);
+        const std::int64_t predict_cost = cycles_of(code_[i].predict_forward_input, cpu);
         dyn::History<dyn::ForwardToForward<S>> history;
         for (std::size_t t = 0; t < samples_; ++t) {
             Packet<S> joint_packet, previous_packet;
@@ -166,7 +142,7 @@ private:
                 if (previous_sample) record(history, previous_packet, *previous_sample);
                 previous = exact(t) ? history.latest : dyn::predict(history, experiment_.predictor);
             }
-            const sim::Cost work = exact(t) || !from_previous ? cost : cost + predict_cost;
+            const std::int64_t work = exact(t) || !from_previous ? cost : cost + predict_cost;
             co_await compute(cpu, self, t, work);
             const dyn::ForwardOutputs<S> out = dyn::forward_task(model_.links[i], joint, previous);
             std::vector<sim::Process> outputs;
@@ -187,11 +163,10 @@ private:
         Logical* next_frame = last ? nullptr : &channel(MessageKind::next_forward_to_backward, TaskId{TaskKind::forward, i + 2}, self);
         Logical* to_previous = i > 0 ? &channel(MessageKind::backward_to_backward, self, TaskId{TaskKind::backward, i}) : nullptr;
         Logical& to_host = channel(MessageKind::backward_to_host, self, TaskId{TaskKind::host_output, 0});
-        const sim::Cost cost = cost_of(counts_[i].backward.total(), true);
-        sim::Cost predict_cost;
-        predict_cost.precision = precision();
-        if (!last) predict_cost += cost_of(counts_[i].predict_backward_input, false);
-        if (variant_.variant == Variant::prediction) predict_cost += cost_of(counts_[i].predict_own_forward_input, false);
+        const std::int64_t cost = cycles_of(code_[i].backward, cpu);
+        std::int64_t predict_cost = 0;
+        if (!last) predict_cost += cycles_of(code_[i].predict_backward_input, cpu);
+        if (variant_.variant == Variant::prediction) predict_cost += cycles_of(code_[i].predict_own_forward_input, cpu);
         dyn::History<dyn::ForwardToBackward<S>> own_history;
         dyn::History<dyn::BackwardToBackward<S>> next_history;
         for (std::size_t t = 0; t < samples_; ++t) {
@@ -215,7 +190,7 @@ private:
             }
             const dyn::NextForwardToBackward<S> frame =
                 next_frame ? from_packet<dyn::NextForwardToBackward<S>>(frame_packet) : dyn::tip_frame<S>();
-            const sim::Cost work = exact(t) ? cost : cost + predict_cost;
+            const std::int64_t work = exact(t) ? cost : cost + predict_cost;
             co_await compute(cpu, self, t, work);
             const dyn::BackwardOutputs<S> out = dyn::backward_task(model_.links[i], model_.gravity, own_input, next_input, frame);
             std::vector<sim::Process> outputs;
@@ -351,7 +326,7 @@ private:
     std::size_t samples_;
     std::size_t startup_;
     dyn::RobotModel<S> model_;
-    std::vector<dyn::LinkCounts> counts_;
+    std::vector<LinkCode> code_;
     std::unique_ptr<dyn::Trajectory> trajectory_;
     LinkGraph graph_;
     Placement placement_;

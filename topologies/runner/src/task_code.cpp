@@ -10,9 +10,6 @@ using dynamics::OpGraph;
 using dynamics::OpKind;
 using dynamics::OpNode;
 
-// The FPU's register stack: three registers, FA, FB, FC (T805 datasheet, floating-point unit).
-constexpr int fpu_registers = 3;
-
 // Workspace words holding the task's pointers; temporaries follow them (topologies/README.md,
 // "Task code"): the message buffers in, the link's constant record, the message buffers out.
 constexpr std::int64_t inputs_pointer = 1, constants_pointer = 2, outputs_pointer = 3, first_temporary = 4;
@@ -26,7 +23,8 @@ struct Slot {
 
 class Generator {
 public:
-    Generator(const OpGraph& g, sim::Precision p) : graph_(g), uses_(g.uses()) {
+    Generator(const OpGraph& g, sim::Precision p, int fpu_registers)
+        : graph_(g), uses_(g.uses()), fpu_registers_(fpu_registers) {
         code_.precision = p;
         words_ = p == sim::Precision::double_precision ? 2 : 1;
         labels_.assign(g.size(), 0);
@@ -75,7 +73,7 @@ private:
         int l = label(n.a);
         if (n.b >= 0) {
             const int lb = label(n.b);
-            l = l == lb ? std::min(l + 1, fpu_registers) : std::max(l, lb);
+            l = l == lb ? std::min(l + 1, fpu_registers_) : std::max(l, lb);
         }
         return labels_[i] = l;
     }
@@ -102,7 +100,7 @@ private:
             return;
         }
         const int la = label(n.a), lb = label(n.b);
-        if (std::min(la, lb) >= fpu_registers) {
+        if (std::min(la, lb) >= fpu_registers_) {
             // Both operands need the whole stack: b is computed and spilt, a computed, b reloaded.
             const Slot spill{Area::temporary, spill_base_ + words_ * spill_depth_++};
             compute(n.b);
@@ -157,6 +155,7 @@ private:
 
     const OpGraph& graph_;
     std::vector<std::int32_t> uses_;
+    int fpu_registers_;  // the FPU's evaluation stack (code_model.json)
     std::vector<int> labels_;
     std::vector<Slot> slots_;
     std::int64_t words_ = 2, temporaries_ = 0, spill_base_ = 0, spill_depth_ = 0;
@@ -167,8 +166,8 @@ private:
 
 }  // namespace
 
-TaskCode generate_task_code(const OpGraph& graph, sim::Precision precision, bool task_overhead) {
-    TaskCode code = Generator(graph, precision).run();
+TaskCode generate_task_code(const OpGraph& graph, sim::Precision precision, bool task_overhead, const CodeModel& model) {
+    TaskCode code = Generator(graph, precision, model.fpu_stack_registers).run();
     if (task_overhead) {
         code.instructions.push_back({Opcode::call, overhead_row});
         code.instructions.push_back({Opcode::lend, overhead_row});

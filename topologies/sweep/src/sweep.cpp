@@ -57,6 +57,8 @@ constexpr ParameterKind kinds[] = {
      "where code and data live: on_chip or external", {"on_chip", "external"}},
     {"dt", "dt_s", ValueType::positive_number, "dt_s", "the sample period in seconds"},
     {"predictor", "predictor", ValueType::choice, "predictor", "hold or linear", {"hold", "linear"}},
+    {"implementation", "implementation", ValueType::choice, "implementation",
+     "the task code: general (one routine for every link) or specialised (per link)", {"general", "specialised"}},
     {"samples", "samples", ValueType::integer, "samples", "the number of samples", {}, 1, 1'000'000},
 };
 

@@ -36,30 +36,45 @@ M runtime_message(OpRecorder& recorder) {
 
 inline HostToForward<Counted> runtime_joint(OpRecorder& recorder) { return runtime_message<HostToForward<Counted>>(recorder); }
 
-// Marks the scalars of `messages` that `graph` computed as its outputs.
-template <class... M>
-void mark_outputs(OpGraph* graph, const M&... messages) {
-    if (graph == nullptr) return;
-    auto mark = [graph](const Counted& x) {
-        if (x.origin() == graph) graph->mark_output(x.node());
-    };
-    (for_each_scalar(mark, messages), ...);
-}
-
 // Starts recording one task into `graph` (nullptr: count only).
 inline void start_task(OpRecorder& recorder, OpGraph* graph) {
     recorder.target(nullptr);
     recorder.graph(graph);
 }
 
+// Starts recording one task that receives `messages`: their run-time scalars are the graph's
+// inputs, declared in field order (operation_graph.hpp, canonical order).
+template <class... M>
+void begin_task(OpRecorder& recorder, OpGraph* graph, const M&... messages) {
+    start_task(recorder, graph);
+    if (graph == nullptr) return;
+    auto declare = [graph](const Counted& x) {
+        if (!x.known()) (void)graph->input(x.origin(), x.node());
+    };
+    (for_each_scalar(declare, messages), ...);
+    graph->seal_inputs();
+}
+
+// Ends the task: the scalars of `messages` that `graph` computed are its outputs, and the graph
+// is put in its canonical order.
+template <class... M>
+void finish_task(OpRecorder& recorder, OpGraph* graph, const M&... messages) {
+    start_task(recorder, nullptr);
+    if (graph == nullptr) return;
+    auto mark = [graph](const Counted& x) {
+        if (x.origin() == graph) graph->mark_output(x.node());
+    };
+    (for_each_scalar(mark, messages), ...);
+    graph->canonicalise();
+}
+
 template <class M>
 OpCounts prediction_counts(const M& message, Predictor predictor, OpRecorder& recorder, OpGraph* graph = nullptr) {
     TaskCounts counts;
     CountingProbe probe{recorder, counts};
-    start_task(recorder, graph);
+    begin_task(recorder, graph, message);
     const M predicted = predict(History<M>::filled(message), predictor, probe);
-    mark_outputs(graph, predicted);
-    start_task(recorder, nullptr);
+    finish_task(recorder, graph, predicted);
     return counts[Quantity::prediction];
 }
 
@@ -87,22 +102,22 @@ inline std::vector<LinkCounts> count_link_operations(const Robot& robot, Predict
         CountingProbe probe{recorder, counts[i].forward};
         const HostToForward<Counted> joint = detail::runtime_joint(recorder);
         OpGraph* graph = detail::graph_of(graphs, i, &LinkGraphs::forward);
-        detail::start_task(recorder, graph);
-        sweep.forward[i] = forward_task(model.links[i], joint, i == 0 ? base_frame<Counted>() : sweep.forward[i - 1].to_next, probe);
+        const ForwardToForward<Counted> previous = i == 0 ? base_frame<Counted>() : sweep.forward[i - 1].to_next;
+        detail::begin_task(recorder, graph, joint, previous);
+        sweep.forward[i] = forward_task(model.links[i], joint, previous, probe);
         const ForwardOutputs<Counted>& out = sweep.forward[i];
-        detail::mark_outputs(graph, out.to_next, out.to_backward, out.to_previous_backward);
-        detail::start_task(recorder, nullptr);
+        detail::finish_task(recorder, graph, out.to_next, out.to_backward, out.to_previous_backward);
     }
     for (std::size_t k = n; k-- > 0;) {
         const bool last = k + 1 == n;
         CountingProbe probe{recorder, counts[k].backward};
         OpGraph* graph = detail::graph_of(graphs, k, &LinkGraphs::backward);
-        detail::start_task(recorder, graph);
-        sweep.backward[k] = backward_task(model.links[k], model.gravity, sweep.forward[k].to_backward,
-                                          last ? tip_backward<Counted>() : sweep.backward[k + 1].to_previous,
-                                          last ? tip_frame<Counted>() : sweep.forward[k + 1].to_previous_backward, probe);
-        detail::mark_outputs(graph, sweep.backward[k].to_previous, sweep.backward[k].to_host);
-        detail::start_task(recorder, nullptr);
+        const ForwardToBackward<Counted>& own = sweep.forward[k].to_backward;
+        const BackwardToBackward<Counted> next = last ? tip_backward<Counted>() : sweep.backward[k + 1].to_previous;
+        const NextForwardToBackward<Counted> frame = last ? tip_frame<Counted>() : sweep.forward[k + 1].to_previous_backward;
+        detail::begin_task(recorder, graph, own, next, frame);
+        sweep.backward[k] = backward_task(model.links[k], model.gravity, own, next, frame, probe);
+        detail::finish_task(recorder, graph, sweep.backward[k].to_previous, sweep.backward[k].to_host);
     }
     using detail::graph_of;
     for (std::size_t i = 0; i < n; ++i) {
@@ -145,9 +160,9 @@ inline LinkCounts count_general_link(Predictor predictor = Predictor::linear, Li
     {
         CountingProbe probe{recorder, counts.forward};
         const HostToForward<Counted> joint = detail::runtime_joint(recorder);
-        detail::start_task(recorder, graph(&LinkGraphs::forward));
+        detail::begin_task(recorder, graph(&LinkGraphs::forward), joint, previous);
         own = forward_task(model.links[0], joint, previous, probe);
-        detail::mark_outputs(graph(&LinkGraphs::forward), own.to_next, own.to_backward, own.to_previous_backward);
+        detail::finish_task(recorder, graph(&LinkGraphs::forward), own.to_next, own.to_backward, own.to_previous_backward);
     }
     TaskCounts unused;
     CountingProbe next_probe{recorder, unused};
@@ -156,12 +171,11 @@ inline LinkCounts count_general_link(Predictor predictor = Predictor::linear, Li
     const auto next_backward = detail::runtime_message<BackwardToBackward<Counted>>(recorder);
     {
         CountingProbe probe{recorder, counts.backward};
-        detail::start_task(recorder, graph(&LinkGraphs::backward));
+        detail::begin_task(recorder, graph(&LinkGraphs::backward), own.to_backward, next_backward, next.to_previous_backward);
         const BackwardOutputs<Counted> out =
             backward_task(model.links[0], model.gravity, own.to_backward, next_backward, next.to_previous_backward, probe);
-        detail::mark_outputs(graph(&LinkGraphs::backward), out.to_previous, out.to_host);
+        detail::finish_task(recorder, graph(&LinkGraphs::backward), out.to_previous, out.to_host);
     }
-    detail::start_task(recorder, nullptr);
     counts.predict_forward_input = detail::prediction_counts(previous, predictor, recorder, graph(&LinkGraphs::predict_forward_input));
     counts.predict_backward_input =
         detail::prediction_counts(next_backward, predictor, recorder, graph(&LinkGraphs::predict_backward_input));

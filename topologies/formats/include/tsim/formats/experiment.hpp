@@ -27,6 +27,12 @@ namespace tsim::topologies {
 enum class Precision { single, double_ };
 std::string_view to_string(Precision precision);
 
+// Which task code runs (topologies/README.md, "The implementation"): the paper's one general
+// routine on every processor, in which every operation of the general link executes, or code
+// specialised to each link, in which the operations on its known zero and +-1 parameters fold away.
+enum class Implementation { general, specialised };
+std::string_view to_string(Implementation implementation);
+
 struct VariantSpec {
     Variant variant = Variant::sequential;
     MappingSpec mapping;
@@ -54,6 +60,7 @@ struct Experiment {
     std::size_t samples = 0;
     Precision precision = Precision::single;
     dynamics::Predictor predictor = dynamics::Predictor::hold;
+    Implementation implementation = Implementation::general;
     CodeModel code;  // from the "code_model" hardware part
     // When set, every connection of every platform runs at it (a platform that sets per-link
     // speeds with "link_speeds" is then an error: one of the two would be ignored).

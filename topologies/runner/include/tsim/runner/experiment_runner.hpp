@@ -5,8 +5,9 @@
 //
 // Execution-driven: each F_i/B_i process computes its real outputs with dynamics/ (the same task
 // functions, predictors and start-up as dynamics::VariantRunner, so the torques are bit-identical
-// to it) and asks its CPU for the time: the task's operation counts (dynamics' counting scalar)
-// times the cycle table, plus the code model's loads, stores, call and loop (CodeModel).
+// to it) and asks its CPU for the time: the cycles of the task's generated T805 code (task_code.hpp,
+// from the operation graph dynamics' counting scalar records) in the experiment's implementation,
+// general or specialised, timed with the CPU's instruction table.
 //
 // Communication keeps occam's synchronous channels: a task's outputs and inputs of one sample run
 // in PAR; a message to a task on the same transputer is an internal channel; one to a neighbour

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tsim/dynamics/operation_graph.hpp"
+#include "tsim/formats/code_model.hpp"
 #include "tsim/t805/cpu_parameters.hpp"
 
 namespace tsim::topologies {
@@ -48,9 +49,10 @@ struct TaskCode {
     std::vector<TaskInstruction> instructions;
 };
 
-// The code of one task's graph. With `task_overhead` the task is a procedure its process calls
-// once per sample: one call/ret and one lend of the sample loop.
-TaskCode generate_task_code(const dynamics::OpGraph& graph, sim::Precision precision, bool task_overhead);
+// The code of one task's graph for `model`'s target. With `task_overhead` the task is a procedure
+// its process calls once per sample: one call/ret and one lend of the sample loop.
+TaskCode generate_task_code(const dynamics::OpGraph& graph, sim::Precision precision, bool task_overhead,
+                            const CodeModel& model);
 
 // Cycles of one instruction on `cpu`, its memory placement included.
 std::int64_t instruction_cycles(Opcode op, sim::Precision precision, const sim::CpuParameters& cpu) noexcept;

@@ -1,0 +1,34 @@
+#include "task_programs.hpp"
+
+#include "tsim/dynamics/operation_counts.hpp"
+
+namespace tsim::topologies::runner_detail {
+
+namespace {
+
+LinkCode code_of(const dynamics::LinkGraphs& g, sim::Precision p, const CodeModel& model) {
+    return {generate_task_code(g.forward, p, true, model), generate_task_code(g.backward, p, true, model),
+            generate_task_code(g.predict_forward_input, p, false, model),
+            generate_task_code(g.predict_backward_input, p, false, model),
+            generate_task_code(g.predict_own_forward_input, p, false, model)};
+}
+
+}  // namespace
+
+std::vector<LinkCode> link_code(const dynamics::Robot& robot, const Experiment& e) {
+    const sim::Precision p = e.precision == Precision::single ? sim::Precision::single_precision : sim::Precision::double_precision;
+    if (e.implementation == Implementation::general) {
+        // One routine, the general link's, on every processor: every operation executes.
+        dynamics::LinkGraphs general;
+        (void)dynamics::count_general_link(e.predictor, &general);
+        return std::vector<LinkCode>(robot.joints(), code_of(general, p, e.code));
+    }
+    std::vector<dynamics::LinkGraphs> graphs;
+    (void)dynamics::count_link_operations(robot, e.predictor, &graphs);
+    std::vector<LinkCode> code;
+    code.reserve(graphs.size());
+    for (const dynamics::LinkGraphs& g : graphs) code.push_back(code_of(g, p, e.code));
+    return code;
+}
+
+}  // namespace tsim::topologies::runner_detail
