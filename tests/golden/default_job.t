@@ -1,16 +1,16 @@
 $ tsim run configs/experiments/fast9_puma560.json | head -n 15
-fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor (times in microseconds)
+fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor, general implementation (times in microseconds)
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    1423.05    1112.20  1.279    3389.32    2850.76     3/2    5612.76     1.00   1.00  fast9x1
-prediction           12     993.81     344.91  2.881    1557.65    3071.43     3/2    4371.97     1.43   0.12  fast9x2
-modified              6     763.01     280.35  2.722    1266.08    2460.49     5/2    4693.84     1.87   0.31  fast9x1
+sequential            1    2751.50    2439.90  1.128    6647.99    5030.73     3/2   10723.28     1.00   1.00  fast9x1
+prediction           12     991.37     428.36  2.314    1749.46    4406.30     3/1    5824.96     2.78   0.23  fast9x2
+modified              6     825.81     406.65  2.031    1614.15    3714.79       -          -     3.33   0.56  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    1328.70    1112.20  1.195    4214.90    2621.90     1/2    2621.90     1.00   1.00  fast9x1
-prediction           12     398.05     365.03  1.090    1396.55    2690.89     9/1    5341.76     3.34   0.28  fast9x2
-modified              6     360.64     280.35  1.286    1346.01    1887.41     9/3    4553.26     3.68   0.61  fast9x1
+sequential            1    2656.40    2439.90  1.089    8177.82    5150.90     1/2    5150.90     1.00   1.00  fast9x1
+prediction           12     451.89     414.62  1.090    1205.21    3992.55     6/1    5901.30     5.88   0.49  fast9x2
+modified              6     490.96     406.65  1.207    1741.17    3194.53       -          -     5.41   0.90  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 94.35 prediction 595.76 modified 402.37
+host I/O (host-fed period - free-running period): sequential 95.10 prediction 539.47 modified 334.86

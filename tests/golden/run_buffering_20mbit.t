@@ -1,16 +1,16 @@
 $ tsim run configs/experiments/fast9_puma560_buffering.json | head -n 15
-fast9_puma560_buffering: 6 joints, 40 samples, dt 0.001 s, float precision, hold predictor (times in microseconds)
+fast9_puma560_buffering: 6 joints, 40 samples, dt 0.001 s, float precision, hold predictor, general implementation (times in microseconds)
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12     993.81     344.91  2.881    1557.65    3071.43     3/2    4371.97     1.43   0.12  fast9x2
-prediction double    12    1022.04     205.20  4.981    1562.35    3235.59     5/1    5400.75     1.39   0.12  fast9x2
-modified              6     763.01     280.35  2.722    1266.08    2460.49     5/2    4693.84     1.87   0.31  fast9x1
-modified double       6     773.61     280.35  2.759    1286.76    2628.74     5/2    4584.40     1.84   0.31  fast9x1
+prediction           12     991.37     428.36  2.314    1749.46    4406.30     3/1    5824.96     2.78   0.23  fast9x2
+prediction double    12    1006.47     234.25  4.297    1817.67    4558.29     6/1    7572.63     2.73   0.23  fast9x2
+modified              6     833.29     406.65  2.049    1575.48    3714.79       -          -     3.30   0.55  fast9x1
+modified double       6     836.93     406.65  2.058    1636.46    4024.91       -          -     3.29   0.55  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12     398.07     365.03  1.091    1404.80    2690.89     9/1    5341.76     3.34   0.28  fast9x2
-prediction double    12     294.47     204.06  1.443    1018.24    2731.65       -          -     4.51   0.38  fast9x2
-modified              6     360.55     280.35  1.286    1357.46    1887.41     9/3    4553.26     3.69   0.61  fast9x1
-modified double       6     375.25     280.35  1.339    1556.30    2050.62     4/1    2907.45     3.54   0.59  fast9x1
+prediction           12     452.00     415.01  1.089    1207.05    3992.55     6/1    5901.30     5.88   0.49  fast9x2
+prediction double    12     379.57     234.25  1.620    1289.56    4094.87       -          -     7.00   0.58  fast9x2
+modified              6     494.84     406.65  1.217    1541.62    3194.53       -          -     5.37   0.89  fast9x1
+modified double       6     509.43     406.65  1.253    1931.33    3496.00       -          -     5.21   0.87  fast9x1

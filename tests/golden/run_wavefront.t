@@ -1,18 +1,18 @@
 $ tsim run configs/experiments/fast9_puma560_wavefront.json | head -n 17
-fast9_puma560_wavefront: 6 joints, 40 samples, dt 0.001 s, float precision, hold predictor (times in microseconds)
+fast9_puma560_wavefront: 6 joints, 40 samples, dt 0.001 s, float precision, hold predictor, general implementation (times in microseconds)
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    1423.05    1112.20  1.279    3389.32    2850.76     3/2    5612.76     1.00   1.00  fast9x1
-prediction           12     993.81     344.91  2.881    1557.65    3071.43     3/2    4371.97     1.43   0.12  fast9x2
-modified              6     763.01     280.35  2.722    1266.08    2460.49     5/2    4693.84     1.87   0.31  fast9x1
-wavefront             6     701.75     280.35  2.503    6118.60    4429.02     1/2    4429.02     2.03   0.34  fast9x1
+sequential            1    2751.50    2439.90  1.128    6647.99    5030.73     3/2   10723.28     1.00   1.00  fast9x1
+prediction           12     991.37     428.36  2.314    1749.46    4406.30     3/1    5824.96     2.78   0.23  fast9x2
+modified              6     833.29     406.65  2.049    1575.48    3714.79       -          -     3.30   0.55  fast9x1
+wavefront             6     651.64     406.65  1.602    6461.13    5619.30       -          -     4.22   0.70  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    1328.70    1112.20  1.195    4214.90    2621.90     1/2    2621.90     1.00   1.00  fast9x1
-prediction           12     398.07     365.03  1.091    1404.80    2690.89     9/1    5341.76     3.34   0.28  fast9x2
-modified              6     360.55     280.35  1.286    1357.46    1887.41     9/3    4553.26     3.69   0.61  fast9x1
-wavefront             6     473.26     280.35  1.688    3127.84    2125.80       -          -     2.81   0.47  fast9x1
+sequential            1    2656.40    2439.90  1.089    8177.82    5150.90     1/2    5150.90     1.00   1.00  fast9x1
+prediction           12     452.00     415.01  1.089    1207.05    3992.55     6/1    5901.30     5.88   0.49  fast9x2
+modified              6     494.84     406.65  1.217    1541.62    3194.53       -          -     5.37   0.89  fast9x1
+wavefront             6     593.06     406.65  1.458    4259.51    3537.93     8/4    7890.22     4.48   0.75  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 94.35 prediction 595.74 modified 402.46 wavefront 228.49
+host I/O (host-fed period - free-running period): sequential 95.10 prediction 539.37 modified 338.46 wavefront 58.57

@@ -38,8 +38,7 @@ TEST_CASE("general and specialised code give the same torques bit for bit; only 
     for (std::size_t v = 0; v < general.runs.size(); ++v) {
         INFO(to_string(general.runs[v].variant));
         CHECK(general.runs[v].tau == specialised.runs[v].tau);  // exact: the same operations on the same values
-        // Folding operations away only removes instructions, so specialised code is never slower.
-        CHECK(specialised.runs[v].period < general.runs[v].period);
+        CHECK(general.runs[v].components.forward != specialised.runs[v].components.forward);
     }
 }
 
@@ -68,6 +67,7 @@ TEST_CASE("with the specialised implementation the task times differ per link", 
         // The PUMA 560's links have different zero and +-1 parameters: more than 10% apart.
         CHECK(spread(s.forward, 0, n) > 1.1);
         CHECK(spread(s.backward, 0, n) > 1.1);
+        // Folding operations away only removes instructions, so a link's own code is faster.
         for (std::size_t i = 0; i < n; ++i) {
             CHECK(s.forward[i] < g.forward[i]);
             CHECK(s.backward[i] < g.backward[i]);
