@@ -231,11 +231,13 @@ TEST_CASE("free running, no byte crosses the host link and no process runs on th
 
 TEST_CASE("the start-up is a property of the run's beginning: a longer run finds the same one", "[runner]") {
     // The first samples' events do not depend on how many follow, so the start-up, found from the
-    // steady window's repeating pattern, must come out the same for 40 and 60 samples; 40 are
-    // enough for every variant of the default job to settle, host fed and free running.
+    // steady window's repeating pattern, must come out the same for 60 and 80 samples; 60 are
+    // enough for every variant of the default job to settle, host fed and free running (the
+    // slowest, the modified version fed by the host, repeats with a cycle of 12 samples from
+    // sample 14 on with the generated code's compute times).
     for (const Feeding feeding : feedings) {
-        const Runs shorter = run_all(nlohmann::json::object(), 40, feeding);
-        const Runs longer = run_all(nlohmann::json::object(), 60, feeding);
+        const Runs shorter = run_all(nlohmann::json::object(), 60, feeding);
+        const Runs longer = run_all(nlohmann::json::object(), 80, feeding);
         for (std::size_t v = 0; v < shorter.runs.size(); ++v) {
             const Startup& a = shorter.runs[v].startup;
             const Startup& b = longer.runs[v].startup;
@@ -364,14 +366,17 @@ TEST_CASE("the wavefront's settled host-fed period does not depend on the run le
     // faster. A window that took them in crept up with the run length (with the earlier host
     // model: 514.1 us at 80 samples, 532.7 at 320).
     // Measured over whole cycles from the settled start to before the drain, the period of a
-    // periodic steady state is the same for any run length: exact (integer picoseconds).
+    // periodic steady state is the same for any run length: exact (integer picoseconds). With the
+    // generated code's compute times it settles late (at sample 82, within the 1% of the
+    // settling test, then exactly periodic a little later), so the runs are 320 samples and more.
     const nlohmann::json changes = wavefront("single");
-    const VariantRun at80 = run_all(changes, 80).runs.front();
-    for (const std::size_t samples : {160, 320}) {
+    const VariantRun at320 = run_all(changes, 320).runs.front();
+    REQUIRE(at320.startup.cycle.has_value());
+    for (const std::size_t samples : {640, 1280}) {
         INFO(samples << " samples");
         const VariantRun longer = run_all(changes, samples).runs.front();
         REQUIRE(longer.startup.cycle.has_value());
-        CHECK(longer.period == at80.period);
+        CHECK(longer.period == at320.period);
         CHECK(longer.window_end + 2 < samples);  // the drain is more than the last two samples
     }
 }
