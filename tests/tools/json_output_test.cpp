@@ -138,6 +138,7 @@ TEST_CASE("a quantity has one name and one value in tsim run's JSON, its CSV and
         for (const auto& [column, cell] : row) {
             INFO("tsim run --csv column " << column << " (" << row.at("feeding") << ")");
             const json* value = field(v, host_fed, column);
+            if (value == nullptr) value = field(report, report, column);  // the experiment's, e.g. implementation
             REQUIRE(value != nullptr);
             check_same(cell, *value);
         }

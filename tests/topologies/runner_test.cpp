@@ -231,10 +231,11 @@ TEST_CASE("free running, no byte crosses the host link and no process runs on th
 
 TEST_CASE("the start-up is a property of the run's beginning: a longer run finds the same one", "[runner]") {
     // The first samples' events do not depend on how many follow, so the start-up, found from the
-    // steady window's repeating pattern, must come out the same for 60 and 80 samples; 60 are
-    // enough for every variant of the default job to settle, host fed and free running (the
-    // slowest, the modified version fed by the host, repeats with a cycle of 12 samples from
-    // sample 14 on with the generated code's compute times).
+    // steady window's repeating pattern, must come out the same for 60 and 80 samples. With the
+    // generated code's compute times 60 are enough for every variant of the default job to
+    // settle but one (the modified version fed by the host repeats with a cycle of 12 samples from
+    // sample 14 on): the modified version free running, whose intervals do not repeat within the
+    // settling test's 1% (nor within 160 samples); its start-up is "not found" at both lengths.
     for (const Feeding feeding : feedings) {
         const Runs shorter = run_all(nlohmann::json::object(), 60, feeding);
         const Runs longer = run_all(nlohmann::json::object(), 80, feeding);
@@ -242,12 +243,13 @@ TEST_CASE("the start-up is a property of the run's beginning: a longer run finds
             const Startup& a = shorter.runs[v].startup;
             const Startup& b = longer.runs[v].startup;
             INFO(to_string(shorter.runs[v].variant) << " " << to_string(feeding));
-            REQUIRE(a.samples_to_settle.has_value());
+            const bool settles = !(shorter.runs[v].variant == Variant::modified && feeding == Feeding::free_running);
+            CHECK(a.samples_to_settle.has_value() == settles);
             CHECK(a.samples_to_settle == b.samples_to_settle);
             CHECK(a.cycle == b.cycle);
             CHECK(a.settled_at == b.settled_at);
             CHECK(a.first_tau == shorter.runs[v].first_sample);
-            CHECK(*a.settled_at >= a.first_tau);
+            if (a.settled_at) CHECK(*a.settled_at >= a.first_tau);
         }
     }
 }

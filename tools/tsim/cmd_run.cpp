@@ -334,7 +334,8 @@ void register_run(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("EXPERIMENT", o->experiment, "experiment file (JSON)")->required();
     cmd->add_option("--samples", o->samples, "number of samples to simulate (default: the experiment's)");
     cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), e.g.\n"
-                                          "samples=50, link_speed_mbit_s=10, overrides.cpu.clock_mhz.value=25");
+                                          "samples=50, link_speed_mbit_s=10, overrides.cpu.clock_mhz.value=25,\n"
+                                          "implementation=specialised (task code per link; default general: the paper's one routine)");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->add_option("--csv", o->csv, "also write one CSV row per variant to FILE");
     cmd->add_option("--trace", o->trace, "write the Chrome trace of each variant (FILE, or FILE.VARIANT with several)");
