@@ -164,9 +164,10 @@ std::string cell_of(const ReportValue& value) {
 }
 
 // The columns of `tsim run --csv`, in their order.
-constexpr std::array<std::string_view, 14> csv_columns = {
+constexpr std::array<std::string_view, 15> csv_columns = {
     "variant", "platform",   "processors", "period_s", "formula_s",         "ratio",        "latency_s",
-    "first_sample_s", "speedup", "efficiency", "feeding", "samples_to_settle", "settled_at_s", "buffering"};
+    "first_sample_s", "speedup", "efficiency", "feeding", "samples_to_settle", "settled_at_s", "buffering",
+    "implementation"};
 
 // The report columns of a sweep row, in their order (the torque error follows, sweep_metrics.cpp).
 constexpr std::array<std::string_view, 41> sweep_columns = {
@@ -184,9 +185,10 @@ constexpr std::array<std::string_view, 41> sweep_columns = {
 
 std::string report_table(const RunReport& report) {
     const Fields h = report.header;
-    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor (times in microseconds)\n",
+    std::string out = fmt::format("{}: {} joints, {} samples, dt {} s, {} precision, {} predictor, {} implementation (times in microseconds)\n",
                                   text(h, "experiment"), count(h, "joints"), count(h, "samples"),
-                                  field_as<double>(h, "dt_s"), text(h, "precision"), text(h, "predictor"));
+                                  field_as<double>(h, "dt_s"), text(h, "precision"), text(h, "predictor"),
+                                  text(h, "implementation"));
     out += "\nhost fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)\n";
     out += summary_rows(report, 0);
     out += "\nfree running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)\n";

@@ -88,7 +88,8 @@ std::vector<ReportField> run_report_header(const Experiment& e, std::size_t join
             {"samples", "", static_cast<std::uint64_t>(samples)},
             {"dt_s", "", e.dt_s},
             {"precision", "", std::string(to_string(e.precision))},
-            {"predictor", "", std::string(dynamics::name_of(e.predictor))}};
+            {"predictor", "", std::string(dynamics::name_of(e.predictor))},
+            {"implementation", "", std::string(to_string(e.implementation))}};
 }
 
 VariantReport variant_report(std::span<const MeasuredRun> runs) {

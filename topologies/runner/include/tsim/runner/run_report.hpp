@@ -53,7 +53,7 @@ struct VariantReport {
 };
 
 struct RunReport {
-    std::vector<ReportField> header;  // experiment, robot, joints, samples, dt_s, precision, predictor
+    std::vector<ReportField> header;  // experiment, robot, joints, samples, dt_s, precision, predictor, implementation
     std::vector<VariantReport> variants;
 };
 
