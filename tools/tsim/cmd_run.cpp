@@ -116,6 +116,7 @@ void add_run_json(Json& out, const Measured& m) {
     const VariantRun& r = m.run;
     out["feeding"] = to_string(r.feeding);
     out["period_s"] = seconds(r.period);
+    out["bound_s"] = seconds(r.bound);
     out["formula_s"] = seconds(r.formula);
     out["paper_formula_s"] = seconds(r.paper_formula);
     out["ratio"] = ratio(r);
@@ -154,6 +155,7 @@ std::string report_json(const Experiment& e, const std::vector<Outcome>& outcome
         Json v = {{"variant", to_string(r.variant)},
                   {"buffering", to_string(r.buffering)},
                   {"platform", r.platform},
+                  {"c004_connections", r.c004_connections},
                   {"processors", r.processors}};
         add_run_json(v, outcome.host_fed);
         v["host_io_s"] = seconds(r.period - outcome.free_running.run.period);
@@ -212,6 +214,7 @@ std::string details(const Measured& o) {
                            us(c.backward[i]), us(c.forward_to_forward[i]), us(c.forward_to_backward[i]),
                            us(c.backward_to_backward[i]), us(c.next_forward_to_backward[i]), us(c.host_to_forward[i]),
                            us(c.backward_to_host[i]));
+    out += fmt::format("  period {} against a lower bound of {} for this placement and buffering\n", us(r.period), us(r.bound));
     out += fmt::format("  period - formula = {} on {}: CPU sharing {} + channel instructions {} + forwarding {} + "
                        "I/O {} + scheduling {} + waiting {}\n",
                        us(r.period - r.formula), b.processor, us(b.cpu_sharing), us(b.channel_instructions),
@@ -238,6 +241,12 @@ std::string report_table(const Experiment& e, const std::vector<Outcome>& outcom
     for (const auto& o : outcomes)
         out += fmt::format(" {} {}", label(o.host_fed.run), us(o.host_fed.run.period - o.free_running.run.period));
     out += "\n";
+    for (const auto& o : outcomes)
+        if (!o.host_fed.run.c004_connections.empty()) {
+            out += fmt::format("C004 connections made for {}:", label(o.host_fed.run));
+            for (const auto& c : o.host_fed.run.c004_connections) out += " " + c;
+            out += "\n";
+        }
     for (const auto& o : outcomes) out += details(o.host_fed) + details(o.free_running);
     return out;
 }

@@ -13,6 +13,7 @@
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/document_kind.hpp"
 #include "tsim/formats/experiment.hpp"
+#include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/placement.hpp"
 #include "tsim/network/link_graph.hpp"
 #include "tsim/formats/mapping.hpp"
@@ -38,8 +39,9 @@ std::string describe(const Board& b) {
 std::string describe(const Platform& p) {
     std::size_t count[4] = {0, 0, 0, 0};
     for (const auto& c : p.connections) ++count[static_cast<int>(c.kind)];
-    std::string out = fmt::format("platform {}: {} board(s), {} processors, {} wires, {} cables, {} C004 connections, {}",
+    std::string out = fmt::format("platform {}: {} board(s), {} processors, {} wires, {} cables, {} C004 connections{}, {}",
                                   p.name, p.boards.size(), p.processors.size(), count[0], count[1], count[2],
+                                  p.crossbars_auto ? " (auto: made for each generated mapping)" : "",
                                   p.has_host ? "host via " + p.host_adapter : std::string("no host"));
     const LinkGraph graph = link_graph(p);
     std::size_t start = 0;
@@ -82,6 +84,12 @@ std::string defaults(const Experiment& e) {
     return (out.empty() ? out : "\n  default hardware files: " + out) + built_in_line(files);
 }
 
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
+    return out.empty() ? std::string("none") : out;
+}
+
 std::string describe(const MappingSpec& m) {
     if (m.generate) return fmt::format("mapping: generated {}{}", to_string(*m.generate), m.fold ? ", folded" : "");
     return fmt::format("mapping: {} tasks placed explicitly", m.entries.size());
@@ -98,8 +106,9 @@ std::string describe(const Experiment& e) {
                                   e.name, e.robot_path, e.trajectory_path, e.samples, e.dt_s, to_string(e.precision),
                                   dynamics::name_of(e.predictor));
     for (const auto& v : e.variants) {
-        const Placement p = place_tasks(v.mapping, robot.joints(), v.platform, link_graph(v.platform));
-        network_spec(v.platform, hardware);
+        const Platform platform = program_platform(v.mapping, robot.joints(), v.platform);
+        const Placement p = place_tasks(v.mapping, robot.joints(), platform, link_graph(platform));
+        network_spec(platform, hardware);
         std::size_t hops = 0, relayed = 0;
         for (const auto& m : p.messages) {
             hops = std::max(hops, m.route.hops.size());
@@ -107,6 +116,7 @@ std::string describe(const Experiment& e) {
         }
         out += fmt::format("\n  {}: {} on {}; {} messages per sample, {} of them forwarded, longest route {} links",
                            to_string(v.variant), describe(v.mapping), v.platform.name, p.messages.size(), relayed, hops);
+        if (v.platform.crossbars_auto && v.mapping.generate) out += "\n    C004 connections made: " + joined(crossbar_connection_names(platform));
     }
     return out + defaults(e);
 }

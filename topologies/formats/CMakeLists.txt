@@ -5,6 +5,7 @@ add_library(tsim_formats
   src/cpu_parameters.cpp
   src/document_kind.cpp
   src/experiment.cpp
+  src/generated_board.cpp
   src/input_error.cpp
   src/json_reader.cpp
   src/link_end.cpp

@@ -1,6 +1,7 @@
 # topologies/network: the platform as a link graph, routing, task placement, and the platform as a
 # sim::NetworkSpec.
 add_library(tsim_network
+  src/crossbar_assignment.cpp
   src/link_graph.cpp
   src/placement.cpp
   src/platform_network.cpp

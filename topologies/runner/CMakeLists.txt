@@ -3,9 +3,10 @@
 add_library(tsim_runner
   src/experiment_runner.cpp
   src/measurement.cpp
+  src/period_bound.cpp
   src/sequential_baseline.cpp
   src/task_code.cpp
   src/task_timing.cpp
 )
 target_include_directories(tsim_runner PUBLIC include)
-target_link_libraries(tsim_runner PUBLIC tsim_network tsim_t805)
+target_link_libraries(tsim_runner PUBLIC tsim_network tsim_t805 PRIVATE tsim_programs)

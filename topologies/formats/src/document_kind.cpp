@@ -32,7 +32,8 @@ DocumentKind document_kind(const JsonReader& r) {
                                      kind.as_string()));
     }
     if (v.contains("variants")) return DocumentKind::experiment;
-    if (v.contains("boards")) return DocumentKind::platform;
+    // A platform's "generate" is an object (generated_board.hpp), a mapping's a variant name.
+    if (v.contains("boards") || (v.contains("generate") && v["generate"].is_object())) return DocumentKind::platform;
     if (v.contains("transputers")) return DocumentKind::board;
     if (v.contains("generate") || v.contains("tasks")) return DocumentKind::mapping;
     throw r.error("cannot tell what this file is: add \"kind\": \"board\", \"platform\", \"mapping\" or \"experiment\"");

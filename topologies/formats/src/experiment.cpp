@@ -154,6 +154,7 @@ void read_variants(const JsonReader& r, const std::string& file, const sim::Link
                                                "would replace: give one or the other",
                                                spec.platform.name, spec.platform.link_speeds->describe()));
             for (auto& c : spec.platform.connections) c.speed = *exp.link_speed;
+            spec.platform.link_speed = *exp.link_speed;
         }
         exp.variants.push_back(std::move(spec));
     }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "tsim/formats/config_files.hpp"
+#include "tsim/formats/generated_board.hpp"
 #include "tsim/formats/link_parameters.hpp"
 #include "tsim/formats/link_usage.hpp"
 
@@ -92,6 +93,163 @@ Platform read_platform(const JsonReader& r, const std::vector<std::string>& boar
     return read_platform(r, board_dirs, load_link_parameters(default_hardware_file(r.file(), "link")));
 }
 
+namespace {
+
+void add_board(Platform& platform, Resolver& res, std::string instance, Board board) {
+    const std::size_t index = platform.boards.size();
+    res.local.emplace_back();
+    for (const auto& t : board.transputers) {
+        res.local.back().emplace(t.name, platform.processors.size());
+        platform.processors.push_back(Processor{instance + "." + t.name, index, t.memory_kib, board.links_per_transputer});
+    }
+    platform.boards.push_back(PlatformBoard{std::move(instance), std::move(board)});
+}
+
+void read_boards(const JsonReader& r, Platform& platform, Resolver& res, const std::vector<std::string>& board_dirs) {
+    std::set<std::string> instances;
+    const auto boards = r.at("boards").as_array();
+    if (boards.empty()) throw r.error_at("boards", "a platform needs at least one board");
+    for (const auto& b : boards) {
+        allow_notes(b);
+        std::string instance = b.string("name");
+        if (instance.empty() || instance.find('.') != std::string::npos || instance == "host")
+            throw b.error_at("name", "a board instance name must be non-empty, contain no '.' and not be \"host\"");
+        if (!instances.insert(instance).second)
+            throw b.error_at("name", fmt::format("duplicate board instance \"{}\"", instance));
+        const JsonReader spec = b.at("board");
+        Board board = spec.is_object() ? read_board(spec) : load_named_board(spec, board_dirs);
+        b.finish();
+        add_board(platform, res, std::move(instance), std::move(board));
+    }
+}
+
+// Board wiring first: cables and crossbar settings are checked against it.
+void add_board_wiring(Platform& platform, const Resolver& res, LinkUsage& usage) {
+    for (std::size_t bi = 0; bi < platform.boards.size(); ++bi) {
+        const Board& board = platform.boards[bi].board;
+        for (const auto& w : board.wires) {
+            usage.take(res.qualify(bi, w.from), w.where, "board wire");
+            usage.take(res.qualify(bi, w.to), w.where, "board wire");
+            platform.connections.push_back(Connection{ConnectionKind::wire, res.board_port(bi, w.from),
+                                                      res.board_port(bi, w.to), *platform.link_speed, w.where});
+        }
+        if (board.c004)
+            for (std::size_t k = 0; k < board.c004->links.size(); ++k)
+                usage.take(res.qualify(bi, board.c004->links[k]), board.c004->link_where[k], "C004 port");
+        if (board.host) usage.take(res.qualify(bi, board.host->link), board.host->where, "host adapter");
+    }
+}
+
+void read_cables(const JsonReader& cables, Platform& platform, const Resolver& res, LinkUsage& usage) {
+    for (const auto& c : cables.as_array()) {
+        allow_notes(c);
+        LinkEnd from_end, to_end;
+        const Port from = res.platform_port(c.at("from"), from_end);
+        const Port to = res.platform_port(c.at("to"), to_end);
+        if (from_end == to_end) throw c.error_at("to", fmt::format("link {} cabled to itself", to_string(to_end)));
+        usage.take(from_end, Location::of(c.at("from")), "cable");
+        usage.take(to_end, Location::of(c.at("to")), "cable");
+        c.finish();
+        platform.connections.push_back(Connection{ConnectionKind::cable, from, to, *platform.link_speed, Location::of(c)});
+    }
+}
+
+std::size_t board_instance(const Platform& platform, const JsonReader& name) {
+    for (std::size_t i = 0; i < platform.boards.size(); ++i)
+        if (platform.boards[i].instance == name.as_string()) return i;
+    throw name.error(fmt::format("no board instance \"{}\"", name.as_string()));
+}
+
+// One board's C004 setting: pairs of links wired to its crossbar, each port in one connection.
+void read_crossbar(const JsonReader& x, Platform& platform, const Resolver& res) {
+    allow_notes(x);
+    const JsonReader board_name = x.at("board");
+    const std::size_t bi = board_instance(platform, board_name);
+    const Board& board = platform.boards[bi].board;
+    if (!board.c004) throw board_name.error(fmt::format("board \"{}\" ({}) has no C004", board_name.as_string(), board.name));
+    LinkUsage ports;
+    for (const auto& pair : x.at("connect").as_array()) {
+        const auto ends = pair.as_array(2);
+        Port p[2];
+        LinkEnd local[2];
+        for (int k = 0; k < 2; ++k) {
+            local[k] = read_link_end(ends[k]);
+            bool on_port = false;
+            for (const auto& l : board.c004->links) on_port = on_port || l == local[k];
+            if (!on_port)
+                throw ends[k].error(fmt::format("link {} is not wired to the C004 of board \"{}\" (see {})",
+                                                to_string(local[k]), board_name.as_string(), board.where.describe()));
+            ports.take(local[k], Location::of(ends[k]), "C004 connection");
+            p[k] = res.board_port(bi, local[k]);
+        }
+        if (local[0] == local[1]) throw ends[1].error(fmt::format("link {} connected to itself", to_string(local[1])));
+        platform.connections.push_back(Connection{ConnectionKind::crossbar, p[0], p[1], *platform.link_speed, Location::of(pair)});
+    }
+    x.finish();
+}
+
+// "c004": "auto" or absent (configured for the program), or the settings as written.
+void read_crossbars(const JsonReader& r, Platform& platform, const Resolver& res) {
+    const auto xbars = r.find("c004");
+    platform.crossbar_where = xbars ? Location::of(*xbars) : platform.where;
+    if (!xbars || xbars->is_string()) {
+        if (xbars && xbars->as_string() != "auto")
+            throw xbars->error(fmt::format("expected \"auto\" or a list of C004 settings, got \"{}\"", xbars->as_string()));
+        platform.crossbars_auto = true;
+        return;
+    }
+    for (const auto& x : xbars->as_array()) read_crossbar(x, platform, res);
+}
+
+void connect_host(Platform& platform, const Resolver& res, std::optional<std::size_t> host_board) {
+    if (!host_board) return;
+    const BoardHost& h = *platform.boards[*host_board].board.host;
+    platform.has_host = true;
+    platform.host_adapter = h.adapter;
+    platform.connections.push_back(Connection{ConnectionKind::host, Port{platform.host_node(), 0},
+                                              res.board_port(*host_board, h.link), *platform.link_speed, h.where});
+}
+
+// The host: the named board's adapter, or the first board that has one.
+void read_host(const JsonReader& r, Platform& platform, const Resolver& res) {
+    std::optional<std::size_t> host_board;
+    if (auto host = r.find("host")) {
+        allow_notes(*host);
+        const JsonReader name = host->at("board");
+        host_board = board_instance(platform, name);
+        if (!platform.boards[*host_board].board.host)
+            throw name.error(fmt::format("board \"{}\" has no host adapter", name.as_string()));
+        host->finish();
+    } else {
+        for (std::size_t i = 0; i < platform.boards.size() && !host_board; ++i)
+            if (platform.boards[i].board.host) host_board = i;
+    }
+    connect_host(platform, res, host_board);
+}
+
+void read_link_speeds(const JsonReader& speeds, Platform& platform, const Resolver& res, const sim::LinkParameters& link) {
+    platform.link_speeds = Location::of(speeds);
+    for (const auto& s : speeds.as_array()) {
+        allow_notes(s);
+        LinkEnd end;
+        const Port port = res.platform_port(s.at("link"), end);
+        const sim::LinkSpeed speed = read_link_speed(s.at("link_speed_mbit_s"), link);
+        bool found = false;
+        for (auto& c : platform.connections) {
+            const bool a = c.a.node == port.node && c.a.link == port.link;
+            const bool b = c.b.node == port.node && c.b.link == port.link;
+            if (a || b) {
+                c.speed = speed;
+                found = true;
+            }
+        }
+        if (!found) throw s.error_at("link", fmt::format("link {} is not connected to anything", to_string(end)));
+        s.finish();
+    }
+}
+
+}  // namespace
+
 Platform read_platform(const JsonReader& r, const std::vector<std::string>& board_dirs, const sim::LinkParameters& link) {
     Platform platform;
     platform.where = Location::of(r);
@@ -102,142 +260,24 @@ Platform read_platform(const JsonReader& r, const std::vector<std::string>& boar
     platform.name = r.string_or("name", "platform");
 
     Resolver res{platform, {}};
-    LinkUsage usage;
-    std::set<std::string> instances;
-    const auto boards = r.at("boards").as_array();
-    if (boards.empty()) throw r.error_at("boards", "a platform needs at least one board");
-    for (const auto& b : boards) {
-        allow_notes(b);
-        PlatformBoard pb;
-        pb.instance = b.string("name");
-        if (pb.instance.empty() || pb.instance.find('.') != std::string::npos || pb.instance == "host")
-            throw b.error_at("name", "a board instance name must be non-empty, contain no '.' and not be \"host\"");
-        if (!instances.insert(pb.instance).second)
-            throw b.error_at("name", fmt::format("duplicate board instance \"{}\"", pb.instance));
-        const JsonReader spec = b.at("board");
-        pb.board = spec.is_object() ? read_board(spec) : load_named_board(spec, board_dirs);
-        b.finish();
-
-        const std::size_t index = platform.boards.size();
-        res.local.emplace_back();
-        for (const auto& t : pb.board.transputers) {
-            res.local.back().emplace(t.name, platform.processors.size());
-            platform.processors.push_back(
-                Processor{pb.instance + "." + t.name, index, t.memory_kib, pb.board.links_per_transputer});
-        }
-        platform.boards.push_back(std::move(pb));
-    }
-
-    const sim::LinkSpeed default_speed = read_link_speed(r.at("link_speed_mbit_s"), link);
-
-    // Board wiring first: cables and crossbar settings are checked against it.
-    for (std::size_t bi = 0; bi < platform.boards.size(); ++bi) {
-        const Board& board = platform.boards[bi].board;
-        for (const auto& w : board.wires) {
-            usage.take(res.qualify(bi, w.from), w.where, "board wire");
-            usage.take(res.qualify(bi, w.to), w.where, "board wire");
-            platform.connections.push_back(
-                Connection{ConnectionKind::wire, res.board_port(bi, w.from), res.board_port(bi, w.to), default_speed, w.where});
-        }
-        if (board.c004)
-            for (std::size_t k = 0; k < board.c004->links.size(); ++k)
-                usage.take(res.qualify(bi, board.c004->links[k]), board.c004->link_where[k], "C004 port");
-        if (board.host) usage.take(res.qualify(bi, board.host->link), board.host->where, "host adapter");
-    }
-
-    if (auto cables = r.find("cables")) {
-        for (const auto& c : cables->as_array()) {
-            allow_notes(c);
-            LinkEnd from_end, to_end;
-            const Port from = res.platform_port(c.at("from"), from_end);
-            const Port to = res.platform_port(c.at("to"), to_end);
-            if (from_end == to_end) throw c.error_at("to", fmt::format("link {} cabled to itself", to_string(to_end)));
-            usage.take(from_end, Location::of(c.at("from")), "cable");
-            usage.take(to_end, Location::of(c.at("to")), "cable");
-            c.finish();
-            platform.connections.push_back(Connection{ConnectionKind::cable, from, to, default_speed, Location::of(c)});
-        }
-    }
-
-    if (auto xbars = r.find("c004")) {
-        for (const auto& x : xbars->as_array()) {
-            allow_notes(x);
-            const JsonReader board_name = x.at("board");
-            std::size_t bi = platform.boards.size();
-            for (std::size_t i = 0; i < platform.boards.size(); ++i)
-                if (platform.boards[i].instance == board_name.as_string()) bi = i;
-            if (bi == platform.boards.size())
-                throw board_name.error(fmt::format("no board instance \"{}\"", board_name.as_string()));
-            const Board& board = platform.boards[bi].board;
-            if (!board.c004)
-                throw board_name.error(fmt::format("board \"{}\" ({}) has no C004", board_name.as_string(), board.name));
-            LinkUsage ports;  // each crossbar port joins at most one connection
-            for (const auto& pair : x.at("connect").as_array()) {
-                const auto ends = pair.as_array(2);
-                Port p[2];
-                LinkEnd local[2];
-                for (int k = 0; k < 2; ++k) {
-                    local[k] = read_link_end(ends[k]);
-                    bool on_port = false;
-                    for (const auto& l : board.c004->links) on_port = on_port || l == local[k];
-                    if (!on_port)
-                        throw ends[k].error(fmt::format("link {} is not wired to the C004 of board \"{}\" (see {})",
-                                                        to_string(local[k]), board_name.as_string(),
-                                                        board.where.describe()));
-                    ports.take(local[k], Location::of(ends[k]), "C004 connection");
-                    p[k] = res.board_port(bi, local[k]);
-                }
-                if (local[0] == local[1])
-                    throw ends[1].error(fmt::format("link {} connected to itself", to_string(local[1])));
-                platform.connections.push_back(Connection{ConnectionKind::crossbar, p[0], p[1], default_speed, Location::of(pair)});
-            }
-            x.finish();
-        }
-    }
-
-    // The host: the named board's adapter, or the first board that has one.
-    std::optional<std::size_t> host_board;
-    if (auto host = r.find("host")) {
-        allow_notes(*host);
-        const JsonReader name = host->at("board");
-        for (std::size_t i = 0; i < platform.boards.size(); ++i)
-            if (platform.boards[i].instance == name.as_string()) host_board = i;
-        if (!host_board) throw name.error(fmt::format("no board instance \"{}\"", name.as_string()));
-        if (!platform.boards[*host_board].board.host)
-            throw name.error(fmt::format("board \"{}\" has no host adapter", name.as_string()));
-        host->finish();
+    const auto generate = r.find("generate");
+    if (generate) {
+        add_board(platform, res, "g", read_generated_board(*generate));
     } else {
-        for (std::size_t i = 0; i < platform.boards.size() && !host_board; ++i)
-            if (platform.boards[i].board.host) host_board = i;
+        read_boards(r, platform, res, board_dirs);
     }
-    if (host_board) {
-        const BoardHost& h = *platform.boards[*host_board].board.host;
-        platform.has_host = true;
-        platform.host_adapter = h.adapter;
-        platform.connections.push_back(Connection{ConnectionKind::host, Port{platform.host_node(), 0},
-                                                  res.board_port(*host_board, h.link), default_speed, h.where});
+    platform.link_speed = read_link_speed(r.at("link_speed_mbit_s"), link);
+    LinkUsage usage;
+    add_board_wiring(platform, res, usage);
+    if (generate) {
+        platform.crossbar_where = platform.where;  // no C004 on a generated platform
+        connect_host(platform, res, platform.boards.front().board.host ? std::optional<std::size_t>(0) : std::nullopt);
+    } else {
+        if (auto cables = r.find("cables")) read_cables(*cables, platform, res, usage);
+        read_crossbars(r, platform, res);
+        read_host(r, platform, res);
     }
-
-    if (auto speeds = r.find("link_speeds")) {
-        platform.link_speeds = Location::of(*speeds);
-        for (const auto& s : speeds->as_array()) {
-            allow_notes(s);
-            LinkEnd end;
-            const Port port = res.platform_port(s.at("link"), end);
-            const sim::LinkSpeed speed = read_link_speed(s.at("link_speed_mbit_s"), link);
-            bool found = false;
-            for (auto& c : platform.connections) {
-                const bool a = c.a.node == port.node && c.a.link == port.link;
-                const bool b = c.b.node == port.node && c.b.link == port.link;
-                if (a || b) {
-                    c.speed = speed;
-                    found = true;
-                }
-            }
-            if (!found) throw s.error_at("link", fmt::format("link {} is not connected to anything", to_string(end)));
-            s.finish();
-        }
-    }
+    if (auto speeds = r.find("link_speeds")) read_link_speeds(*speeds, platform, res, link);
     r.finish();
     return platform;
 }

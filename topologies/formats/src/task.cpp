@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "tsim/dynamics/messages.hpp"
+
 namespace tsim::topologies {
 
 std::size_t task_count(std::size_t joints) { return 2 * joints + 2; }
@@ -57,6 +59,19 @@ std::string_view to_string(MessageKind kind) {
         case MessageKind::backward_to_host: return "B->host";
     }
     return "?";
+}
+
+std::size_t message_scalars(MessageKind kind) {
+    namespace dyn = tsim::dynamics;
+    switch (kind) {
+        case MessageKind::host_to_forward: return dyn::HostToForward<double>::scalars;
+        case MessageKind::forward_to_forward: return dyn::ForwardToForward<double>::scalars;
+        case MessageKind::forward_to_backward: return dyn::ForwardToBackward<double>::scalars;
+        case MessageKind::backward_to_backward: return dyn::BackwardToBackward<double>::scalars;
+        case MessageKind::next_forward_to_backward: return dyn::NextForwardToBackward<double>::scalars;
+        case MessageKind::backward_to_host: return dyn::BackwardToHost<double>::scalars;
+    }
+    return 0;
 }
 
 std::vector<TaskMessage> task_messages(std::size_t joints) {

@@ -22,8 +22,10 @@
 #include "tsim/formats/trajectory_file.hpp"
 #include "tsim/kernel/kernel.hpp"
 #include "tsim/kernel/par.hpp"
+#include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/link_graph.hpp"
 #include "tsim/network/placement.hpp"
+#include "tsim/runner/period_bound.hpp"
 #include "tsim/t805/network.hpp"
 
 namespace tsim::topologies {
@@ -370,8 +372,17 @@ std::string_view to_string(Feeding feeding) { return feeding == Feeding::host_fe
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
                        const HardwareSet& hardware, std::size_t samples, Feeding feeding, bool record) {
     if (samples < 4) throw InputError("--samples", "", fmt::format("at least 4 samples are needed to see a steady state, got {}", samples));
-    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples, feeding, record).run();
-    return Simulation<double>(experiment, variant, robot, hardware, samples, feeding, record).run();
+    // The platform as the program runs on it: its C004s configured for the mapping if "auto".
+    VariantSpec program = variant;
+    program.platform = program_platform(variant.mapping, robot.joints(), variant.platform);
+    VariantRun r = experiment.precision == Precision::single
+                       ? Simulation<float>(experiment, program, robot, hardware, samples, feeding, record).run()
+                       : Simulation<double>(experiment, program, robot, hardware, samples, feeding, record).run();
+    if (variant.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(program.platform);
+    const Placement placement = place_tasks(program.mapping, robot.joints(), program.platform, link_graph(program.platform));
+    r.bound = period_bound(program.platform, placement, program.mapping.buffering, r.components, hardware,
+                           experiment.precision == Precision::single ? 4 : 8);
+    return r;
 }
 
 }  // namespace tsim::topologies

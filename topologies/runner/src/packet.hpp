@@ -54,18 +54,6 @@ void record(dyn::History<M>& history, const Packet<S>& packet, std::size_t sampl
     }
 }
 
-inline std::size_t scalars_of(MessageKind kind) {
-    switch (kind) {
-        case MessageKind::host_to_forward: return dyn::HostToForward<double>::scalars;
-        case MessageKind::forward_to_forward: return dyn::ForwardToForward<double>::scalars;
-        case MessageKind::forward_to_backward: return dyn::ForwardToBackward<double>::scalars;
-        case MessageKind::backward_to_backward: return dyn::BackwardToBackward<double>::scalars;
-        case MessageKind::next_forward_to_backward: return dyn::NextForwardToBackward<double>::scalars;
-        case MessageKind::backward_to_host: return dyn::BackwardToHost<double>::scalars;
-    }
-    return 0;
-}
-
 // Which messages carry a neighbour's value that the prediction versions use one sample late.
 inline bool predicted(Variant variant, MessageKind kind) {
     switch (variant) {

@@ -200,7 +200,7 @@ private:
             else c->to_node = c->from_node;
             c->route = Route{};
         }
-        c->bytes = scalars_of(mr.message.kind) * setup_.scalar_bytes;
+        c->bytes = message_scalars(mr.message.kind) * setup_.scalar_bytes;
         for (std::size_t t = 0; t < setup_.samples; ++t) c->count += sends(*c, t) ? 1 : 0;
         c->latched = is_predicted(*c);
         return c;

@@ -1,8 +1,8 @@
 #pragma once
 // Which of the topologies formats a JSON document is: its "kind" key if it has one ("board",
 // "platform", "mapping", "experiment"), else guessed from the keys only that format has
-// ("variants" -> experiment, "boards" -> platform, "transputers" -> board, "generate" or
-// "tasks" -> mapping).
+// ("variants" -> experiment, "boards" or a "generate" object -> platform, "transputers" -> board,
+// a "generate" name or "tasks" -> mapping).
 #include <string_view>
 
 #include "tsim/formats/json_reader.hpp"

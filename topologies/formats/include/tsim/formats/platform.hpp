@@ -3,7 +3,9 @@
 // between their free links, the C004 crossbar settings, the link speeds and which board's host
 // adapter the PC talks to. Reading one resolves it into a flat list of processors (named
 // "INSTANCE.TRANSPUTER", e.g. "a.T3") and of point-to-point connections between link ends; the
-// host, when there is one, is one more node after the processors.
+// host, when there is one, is one more node after the processors. A platform may instead be
+// generated ("generate": a pipeline, ring, ladder, mesh, torus, hypercube or tree of transputers,
+// generated_board.hpp): one board instance "g" of that topology.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -55,6 +57,14 @@ struct Platform {
     bool has_host = false;
     std::string host_adapter;
     std::optional<Location> link_speeds;  // where the platform sets per-link speeds, if it does
+    // Every link's speed unless link_speeds says otherwise (always set once read; LinkSpeed has no
+    // default, only the link model makes one).
+    std::optional<sim::LinkSpeed> link_speed;
+    // "c004": "auto" (the default where the file does not configure its C004s): connections are
+    // made for the program when a generated mapping runs on it (tsim/network/crossbar_assignment.hpp);
+    // with a list of settings ("c004": [] for none) the crossbars are used as written.
+    bool crossbars_auto = false;
+    Location crossbar_where;  // the "c004" value, or the platform when it has none
 
     std::size_t host_node() const noexcept { return processors.size(); }
     std::size_t node_count() const noexcept { return processors.size() + (has_host ? 1 : 0); }
@@ -69,7 +79,8 @@ std::vector<std::string> board_search_dirs(const std::string& referencing_file);
 // Reads and checks a platform: cables must join existing links that are not already used (by
 // board wiring, a crossbar port, a host adapter or another cable) and not a link to itself;
 // crossbar connections must join two links wired to that board's C004, each at most once; every
-// link speed must be one of `link`'s (read_link_speed).
+// link speed must be one of `link`'s (read_link_speed). A generated platform ("generate") has no
+// "boards", "cables", "c004" or "host" of its own: its generate object says it all.
 Platform read_platform(const JsonReader& r, const std::vector<std::string>& board_dirs, const sim::LinkParameters& link);
 // The same against the default link model of the platform's file (default_hardware_file), as
 // `tsim validate` checks a platform file on its own.

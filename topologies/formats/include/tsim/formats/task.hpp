@@ -45,6 +45,10 @@ struct TaskMessage {
     TaskId to;
 };
 
+// How many scalars a message of this kind carries (dynamics/messages.hpp, Table 2): its bytes are
+// that times the precision's scalar size.
+std::size_t message_scalars(MessageKind kind);
+
 // All messages of one sample for an N-joint arm, in a fixed order (by joint, then kind).
 std::vector<TaskMessage> task_messages(std::size_t joints);
 

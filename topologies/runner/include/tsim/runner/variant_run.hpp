@@ -73,11 +73,15 @@ struct VariantRun {
     Feeding feeding = Feeding::host_fed;
     Buffering buffering = Buffering::single;
     std::string platform;
+    // The C004 connections made for the mapping on a platform with "c004": "auto"
+    // (crossbar_assignment.hpp), "a.T0.3-a.T2.0"; empty where the platform's are used as written.
+    std::vector<std::string> c004_connections;
     std::size_t processors = 0;  // processors that run at least one F or B task
     std::size_t samples = 0;
     std::size_t window_begin = 0;  // first sample of the steady window
     std::size_t window_end = 0;    // one past its last (the last samples are the drain)
     sim::Picoseconds period;       // steady state, per sample
+    sim::Picoseconds bound;        // a lower bound on the period of this placement (period_bound.hpp)
     sim::Picoseconds latency;      // the first q of sample t leaving the host (or a source) -> its last tau arriving
     sim::Picoseconds first_sample; // the same for sample 0 (start-up: the pipelines are empty)
     Startup startup;

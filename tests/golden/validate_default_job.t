@@ -1,0 +1,1 @@
+$ tsim validate configs/experiments/fast9_puma560.json

@@ -1,0 +1,1 @@
+$ tsim validate configs/boards/mesh4x4.json

@@ -1,0 +1,43 @@
+#pragma once
+// Configuring the C004 crossbars for the program. The Fast9 and the B008 carry a C004 so that the
+// links their boards do not wire can be switched to suit the program; a platform whose file does
+// not configure its C004s ("c004": "auto", the default) gets, for a generated mapping, the
+// connections that give the heaviest messages direct links.
+//
+// The algorithm is greedy, heaviest first (topologies/README.md, "C004 connections made for the
+// program"): the demand between two processors is the bytes per sample of every message between
+// them, either way; pairs are taken by decreasing demand (ties: the pair whose first message comes
+// first in task_messages order), and a pair not yet joined by any link gets a C004 connection when
+// both are on the same board and each still has a link wired to that board's C004 that nothing
+// uses (the lowest such link in the board's C004 order). So the limits hold by construction: a
+// crossbar connects only its own ports, each port once; a T805 has only its links; cables and the
+// host adapter are never moved. Why greedy: it is the classic heaviest-edge-first algorithm for
+// a maximum-weight b-matching (each processor's capacity its free C004 links), deterministic, fast
+// for thousands of messages, within a factor 2 of the optimum weight, and each choice can be
+// explained; the weight itself only approximates the period (which depends on the critical
+// processor), so an exact matching would buy little that `tsim explore`'s simulated search does not.
+// No library the project uses (Eigen, fmt, nlohmann, CLI11) has a matching algorithm.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "tsim/formats/mapping.hpp"
+#include "tsim/formats/platform.hpp"
+
+namespace tsim::topologies {
+
+// The C004 connections (kind crossbar, at the platform's crossbar_where) that give the messages
+// of an N-joint arm placed at `node_of_task` (by task index; platform nodes) direct links, in the
+// order they were chosen. Pure: the same platform and placement give the same connections.
+std::vector<Connection> assign_crossbars(const Platform& platform, const std::vector<std::size_t>& node_of_task,
+                                         std::size_t joints);
+
+// The platform a mapping runs on: with "c004": "auto" and a generated mapping, `platform` plus
+// assign_crossbars's connections for the generated placement (laid along the fixed wiring, so the
+// connections do not move it); otherwise `platform` as written.
+Platform program_platform(const MappingSpec& mapping, std::size_t joints, const Platform& platform);
+
+// "a.T0.3-a.T2.0", one per C004 connection of the platform, in connection order.
+std::vector<std::string> crossbar_connection_names(const Platform& platform);
+
+}  // namespace tsim::topologies
