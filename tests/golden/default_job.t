@@ -4,13 +4,13 @@ fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
 sequential            1    1423.05    1112.20  1.279    3389.32    2850.76     3/2    5612.76     1.00   1.00  fast9x1
-prediction           12     993.81     344.91  2.881    1557.65    3071.43     3/2    4371.97     1.43   0.12  fast9x2
+prediction           12     803.54     337.04  2.384    1183.17    2554.87     4/1    4290.52     1.77   0.15  fast9x2
 modified              6     763.01     280.35  2.722    1266.08    2460.49     5/2    4693.84     1.87   0.31  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
 sequential            1    1328.70    1112.20  1.195    4214.90    2621.90     1/2    2621.90     1.00   1.00  fast9x1
-prediction           12     398.05     365.03  1.090    1396.55    2690.89     9/1    5341.76     3.34   0.28  fast9x2
+prediction           12     358.93     341.83  1.050    1404.09    2145.13     6/1    3293.44     3.70   0.31  fast9x2
 modified              6     360.64     280.35  1.286    1346.01    1887.41     9/3    4553.26     3.68   0.61  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 94.35 prediction 595.76 modified 402.37
+host I/O (host-fed period - free-running period): sequential 94.35 prediction 444.61 modified 402.37
