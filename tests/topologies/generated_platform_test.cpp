@@ -86,7 +86,7 @@ TEST_CASE("generated topologies have the hand-counted wires, degrees and diamete
     check_shape(generated({{"topology", "ring"}, {"nodes", 8}}), 8, 8, 2, 2, 4);
     check_shape(generated({{"topology", "ladder"}, {"rungs", 5}}), 10, 13, 2, 3, 5);
     check_shape(generated({{"topology", "mesh"}, {"rows", 3}, {"columns", 5}}), 15, 22, 2, 4, 6);
-    check_shape(generated({{"topology", "torus"}, {"rows", 4}, {"columns", 5}}), 20, 40, 4, 4, 4);
+    check_shape(generated({{"topology", "torus"}, {"rows", 4}, {"columns", 5}, {"host", false}}), 20, 40, 4, 4, 4);
     check_shape(generated({{"topology", "hypercube"}, {"dimension", 3}, {"host", false}}), 8, 12, 3, 3, 3);
     check_shape(generated({{"topology", "hypercube"}, {"dimension", 4}, {"host", false}}), 16, 32, 4, 4, 4);
     check_shape(generated({{"topology", "tree"}, {"nodes", 15}, {"arity", 2}}), 15, 14, 1, 3, 6);

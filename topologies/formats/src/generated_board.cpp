@@ -99,7 +99,7 @@ Shape read_shape(const JsonReader& g, int links) {
     }
     if (name == "ladder" || name == "mesh" || name == "torus") {
         if (links < 4) throw topology.error(fmt::format("a {} uses links 0 to 3: the part has {}", name, links));
-        if (name == "ladder") return ladder(check_total(g.at("rungs"), 2 * count(g, "rungs", 1)));
+        if (name == "ladder") return ladder(check_total(g.at("rungs"), 2 * count(g, "rungs", 1)) / 2);
         const long long least = name == "torus" ? 3 : 1;  // a 2-wide torus would wire one pair twice
         const long long rows = count(g, "rows", least), columns = count(g, "columns", least);
         check_total(g.at("columns"), rows * columns);
