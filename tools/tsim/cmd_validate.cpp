@@ -147,8 +147,10 @@ void register_validate(CLI::App& app, CommandRunner& runner) {
     auto* cmd = app.add_subcommand(
         "validate",
         "Check a board, platform, mapping or experiment file (the kind comes from its \"kind\" key, or from the "
-        "keys only that format has) and print what it describes.\n"
-        "Example: tsim validate configs/boards/fast9x2.json");
+        "keys only that format has) and print what it describes: for a platform (boards, or \"generate\": a\n"
+        "pipeline, ring, ladder, mesh, torus, hypercube or tree of transputers) its processors and pipeline order,\n"
+        "for an experiment each variant's routes and the C004 connections made for its generated mapping\n"
+        "(\"c004\": \"auto\", the default). Example: tsim validate configs/boards/mesh4x4.json");
     auto file = std::make_shared<std::string>();
     cmd->add_option("FILE", *file, "the JSON file to check")->required();
     cmd->callback([&runner, file] { runner = [file] { return validate(*file); }; });
