@@ -2,7 +2,6 @@
 // crossbars' and links' limits hold for every shipped platform and variant (invariants), the
 // heaviest messages get the direct links on cases derived by hand, and on the default job the
 // configured crossbars make the prediction version no slower and reach the issue's target.
-#include <map>
 #include <set>
 
 #include <catch2/catch.hpp>
@@ -102,7 +101,6 @@ TEST_CASE("the prediction version's forward messages get the C004 links first: t
 TEST_CASE("when links are scarce the heavier message gets the direct link", "[crossbar]") {
     const Platform p = shipped("fast9x1");
     const std::vector<std::size_t> nodes{0, 2, 4, 6, p.host_node(), p.host_node()};  // F1 F2 B1 B2 host_in host_out
-    std::vector<std::string> made;
     Platform q = p;
     q.connections.clear();
     for (const auto& c : assign_crossbars(p, nodes, 2)) q.connections.push_back(c);
@@ -118,29 +116,45 @@ TEST_CASE("a platform that configures its C004s, or a hand-written mapping, is u
     CHECK(program_platform(generated(Variant::prediction), 6, p).connections.size() == p.connections.size());
 }
 
-// The issue's target: the default job's generated prediction mapping on two Fast9 boards, its
-// C004s configured, runs free at <= 365 us a sample (398.05 us with them unconfigured, as "c004": []
-// gives; the hand-made ladder measured 359.5 us on an older model). And for every variant of the
-// shipped experiments, configuring is no slower than leaving them unconfigured, fed either way
-// (the same placement with more links: each message's route is no longer; 0.5% is the window's
-// sampling noise between two runs of different routes).
-TEST_CASE("configured C004s make the default job's prediction version no slower and reach the target", "[crossbar][runner]") {
-    const auto period = [](const nlohmann::json& changes, Feeding feeding) {
-        return tsim::topologies::test::run_experiment(experiment_of(experiment_json(changes)), 20, feeding).runs;
+// The shipped experiment with every platform inline and its C004s left unconfigured ("c004": []).
+nlohmann::json unconfigured(const std::string& name) {
+    auto j = load_json_file(source_path("configs/experiments/" + name + ".json"));
+    const auto inline_platform = [](nlohmann::json& at) {
+        if (!at.contains("platform")) return;
+        auto p = load_json_file(source_path("configs/experiments/" + at["platform"].get<std::string>()));
+        p["c004"] = nlohmann::json::array();
+        at["platform"] = p;
     };
-    const nlohmann::json unconfigured = {{"platform", {{"boards", {{{"name", "a"}, {"board", "fast9"}}, {{"name", "b"}, {"board", "fast9"}}}},
-                                                       {"cables", {{{"from", "a.T8.2"}, {"to", "b.T0.1"}}}},
-                                                       {"c004", nlohmann::json::array()}, {"link_speed_mbit_s", 20}}},
-                                         {"variants", {"prediction", "modified"}}};
-    nlohmann::json configured = unconfigured;
-    configured["platform"].erase("c004");
-    for (const Feeding feeding : {Feeding::host_fed, Feeding::free_running}) {
-        const auto before = period(unconfigured, feeding);
-        const auto after = period(configured, feeding);
-        REQUIRE(before.size() == after.size());
-        for (std::size_t k = 0; k < before.size(); ++k)
-            CHECK(static_cast<double>(after[k].period.count()) <= 1.005 * static_cast<double>(before[k].period.count()));
-        if (feeding == Feeding::free_running) CHECK(after[0].period.count() <= 365 * 1000 * 1000);  // 365 us in ps
-        CHECK(!after[0].c004_connections.empty());
-    }
+    inline_platform(j);
+    for (auto& v : j["variants"])
+        if (v.is_object()) inline_platform(v);
+    return j;
+}
+
+// The issue's target: the default job's generated prediction mapping on two Fast9 boards, its
+// C004s configured, runs free at <= 365 us a sample (398.05 us unconfigured; the issue's
+// hand-made ladder measured 359.5 us on an older model). And on every shipped experiment, each
+// variant with its C004s configured ("auto") is no slower than unconfigured, fed either way. Not
+// a law (a shorter route can meet more contention), but what the configuration is for; no
+// tolerance: both runs are deterministic.
+TEST_CASE("configured C004s make the shipped experiments no slower and reach the target", "[crossbar][runner]") {
+    using tsim::topologies::test::run_experiment;
+    for (const std::string name : {"fast9_puma560", "fast9_puma560_buffering", "fast9_puma560_wavefront"})
+        for (const Feeding feeding : {Feeding::host_fed, Feeding::free_running}) {
+            const auto configured = load_json_file(source_path("configs/experiments/" + name + ".json"));
+            const auto after = run_experiment(experiment_of(configured), 20, feeding).runs;
+            const auto before = run_experiment(experiment_of(unconfigured(name)), 20, feeding).runs;
+            REQUIRE(before.size() == after.size());
+            for (std::size_t k = 0; k < before.size(); ++k) {
+                INFO(name << " variant " << k << " " << to_string(feeding));
+                CHECK(after[k].period <= before[k].period);
+                CHECK(before[k].c004_connections.empty());
+                CHECK(after[k].c004_connections.empty() == (after[k].variant != Variant::prediction));
+            }
+            if (name == "fast9_puma560" && feeding == Feeding::free_running) {
+                REQUIRE(after[1].variant == Variant::prediction);
+                CHECK(after[1].period.count() <= 365 * 1000 * 1000);  // 365 us in ps
+                CHECK(before[1].period > after[1].period);
+            }
+        }
 }
