@@ -1,0 +1,52 @@
+#pragma once
+// The first part of `tsim explore` (issue 12, point 3; not a command yet): the design space of
+// one variant on one platform, every candidate simulated. A candidate is the variant's generated
+// placement folded onto P processors (consecutive tasks share a CPU, as "fold" does: slot s of the
+// `needed` goes to processor s * P / needed along the pipeline order), for P = 1 .. the processors
+// the variant needs (at most the platform's), single- or double-buffered, its C004s configured
+// for that placement when the platform's are "auto" (crossbar_assignment.hpp). The space has at
+// most 2 x 2N candidates, so the search is exhaustive: every candidate is run, none estimated.
+// Not searched yet: other placements than the folded pipeline, task order and priority on a
+// shared processor, the number of boards.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "tsim/dynamics/robot.hpp"
+#include "tsim/formats/experiment.hpp"
+#include "tsim/network/platform_network.hpp"
+#include "tsim/runner/variant_run.hpp"
+
+namespace tsim::topologies {
+
+struct Candidate {
+    std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
+    Buffering buffering = Buffering::single;
+};
+
+// The candidates of `variant` in a fixed order (P ascending, single before double).
+std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors);
+
+// The variant as the candidate runs it: an explicit mapping of the folded placement on `base`'s
+// platform, with the C004 connections made for it if the platform's are "auto" (then written, so
+// the run uses them as they are).
+VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints);
+
+// A candidate's run, or none when it deadlocked (single-buffered messages sharing a link can
+// block each other: such a candidate is infeasible, not an error of the search).
+struct Evaluated {
+    Candidate candidate;
+    std::optional<VariantRun> run;
+};
+
+// Every candidate simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in
+// candidate order, so the same whatever `jobs`. Bad input (InputError) is rethrown.
+std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
+                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs);
+
+// The indices of the Pareto front of processors (used by F and B tasks) against period, among the
+// candidates that ran: no other candidate has at most as many processors and a shorter period, or fewer and one as short;
+// ascending by processors, and of equal points the first in candidate order.
+std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated);
+
+}  // namespace tsim::topologies

@@ -1,0 +1,99 @@
+#include "tsim/explore/design_space.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "tsim/network/crossbar_assignment.hpp"
+#include "tsim/network/placement.hpp"
+#include "tsim/network/routing.hpp"
+#include "tsim/runner/experiment_runner.hpp"
+
+namespace tsim::topologies {
+
+std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors) {
+    const std::size_t most = std::min(processors_needed(variant, joints), platform_processors);
+    std::vector<Candidate> out;
+    for (std::size_t p = 1; p <= most; ++p)
+        for (const Buffering b : {Buffering::single, Buffering::double_}) out.push_back({p, b});
+    return out;
+}
+
+VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints) {
+    VariantSpec v = base;
+    const Platform& platform = base.platform;
+    const LinkGraph graph = link_graph(platform);
+    std::size_t root = 0;  // the generated mappings' start: the processor the host is on
+    for (const auto& c : platform.connections)
+        if (c.kind == ConnectionKind::host) root = c.a.node == platform.host_node() ? c.b.node : c.a.node;
+    const auto order = pipeline_order(graph, root);
+    const auto slots = generated_slots(base.variant, joints, candidate.processors, true);
+    MappingSpec m;
+    m.where = base.mapping.where;
+    m.buffering = candidate.buffering;
+    m.queue_slots = base.mapping.queue_slots;
+    for (std::size_t t = 0; t < 2 * joints; ++t)
+        m.entries.push_back({task_at(t, joints), platform.processors[order[(*slots)[t]]].name, m.where});
+    v.mapping = m;
+    if (platform.crossbars_auto) {
+        const Placement placed = place_tasks(m, joints, platform, graph);
+        for (auto& c : assign_crossbars(platform, placed.node_of_task, joints)) v.platform.connections.push_back(std::move(c));
+        v.platform.crossbars_auto = false;
+    }
+    return v;
+}
+
+std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
+                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs) {
+    const std::size_t joints = robot.joints();
+    const auto space = design_space(base.variant, joints, base.platform.processors.size());
+    std::vector<std::optional<Evaluated>> results(space.size());
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    const auto worker = [&] {
+        for (std::size_t k = next++; k < space.size(); k = next++) {
+            try {
+                const VariantSpec v = candidate_variant(base, space[k], joints);
+                try {
+                    results[k] = Evaluated{space[k], run_variant(experiment, v, robot, hardware, samples, feeding)};
+                } catch (const SimulatedDeadlock&) {
+                    results[k] = Evaluated{space[k], std::nullopt};
+                }
+            } catch (...) {
+                const std::lock_guard lock(failure_mutex);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned j = 1; j < std::max(1u, jobs); ++j) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+    std::vector<Evaluated> out;
+    for (auto& r : results) out.push_back(std::move(*r));
+    return out;
+}
+
+std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated) {
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < evaluated.size(); ++k)
+        if (evaluated[k].run) order.push_back(k);
+    // By processors, then period, then candidate order: a point is on the front when its period
+    // is shorter than that of every point before it.
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const VariantRun& ra = *evaluated[a].run;
+        const VariantRun& rb = *evaluated[b].run;
+        return ra.processors != rb.processors ? ra.processors < rb.processors : ra.period < rb.period;
+    });
+    std::vector<std::size_t> front;
+    for (const std::size_t k : order)
+        if (front.empty() || evaluated[k].run->period < evaluated[front.back()].run->period) front.push_back(k);
+    return front;
+}
+
+}  // namespace tsim::topologies
