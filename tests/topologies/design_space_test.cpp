@@ -59,6 +59,7 @@ TEST_CASE("explored candidates are deterministic whatever the threads, and the u
     REQUIRE(one[22].run);
     CHECK(one[22].run->period == generated.period);
     CHECK(one[22].run->processors == 12);
+    CHECK(one[22].run->c004_connections == generated.c004_connections);
 
     // The front: no point of it is dominated, and every other point is dominated by one of it.
     const auto front = pareto_front(one);

@@ -14,10 +14,11 @@ add_executable(tsim
   sweep_metrics.cpp
   cmd_commstime.cpp
   cmd_run.cpp
+  cmd_explore.cpp
   gantt_svg.cpp
   cmd_torques.cpp
   cmd_ops.cpp
   ops_cycles.cpp
 )
 target_compile_definitions(tsim PRIVATE TSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tsim PRIVATE tsim_runner tsim_sweep tsim_programs CLI11::CLI11 fmt::fmt)
+target_link_libraries(tsim PRIVATE tsim_runner tsim_explore tsim_sweep tsim_programs CLI11::CLI11 fmt::fmt)

@@ -25,6 +25,7 @@ void register_merge(CLI::App& app, CommandRunner& runner);
 void register_sweep(CLI::App& app, CommandRunner& runner);
 void register_commstime(CLI::App& app, CommandRunner& runner);
 void register_run(CLI::App& app, CommandRunner& runner);
+void register_explore(CLI::App& app, CommandRunner& runner);
 void register_torques(CLI::App& app, CommandRunner& runner);
 void register_ops(CLI::App& app, CommandRunner& runner);
 void register_pingpong(CLI::App& app, CommandRunner& runner);

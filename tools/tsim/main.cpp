@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     tsim::tools::register_sweep(app, runner);
     tsim::tools::register_commstime(app, runner);
     tsim::tools::register_run(app, runner);
+    tsim::tools::register_explore(app, runner);
     tsim::tools::register_torques(app, runner);
     tsim::tools::register_ops(app, runner);
     tsim::tools::register_pingpong(app, runner);

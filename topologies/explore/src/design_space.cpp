@@ -59,7 +59,10 @@ std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantS
             try {
                 const VariantSpec v = candidate_variant(base, space[k], joints);
                 try {
-                    results[k] = Evaluated{space[k], run_variant(experiment, v, robot, hardware, samples, feeding)};
+                    VariantRun r = run_variant(experiment, v, robot, hardware, samples, feeding);
+                    // Made here for the candidate (run_variant lists only those it makes itself).
+                    if (base.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(v.platform);
+                    results[k] = Evaluated{space[k], std::move(r)};
                 } catch (const SimulatedDeadlock&) {
                     results[k] = Evaluated{space[k], std::nullopt};
                 }
