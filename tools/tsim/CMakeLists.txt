@@ -16,10 +16,11 @@ add_executable(tsim
   cmd_run.cpp
   run_report_writers.cpp
   time_option.cpp
+  cmd_explore.cpp
   gantt_svg.cpp
   cmd_torques.cpp
   cmd_ops.cpp
   ops_cycles.cpp
 )
 target_compile_definitions(tsim PRIVATE TSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tsim PRIVATE tsim_runner tsim_sweep tsim_programs CLI11::CLI11 fmt::fmt)
+target_link_libraries(tsim PRIVATE tsim_runner tsim_explore tsim_sweep tsim_programs CLI11::CLI11 fmt::fmt)

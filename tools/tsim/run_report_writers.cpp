@@ -103,6 +103,8 @@ std::string details(const VariantReport& v, const RunRow& run) {
         for (const auto c : columns) out += fmt::format(" {:>9}", us(field_as<JointTimes>(f, c)[i]));
         out += "\n";
     }
+    out += fmt::format("  period {} against a lower bound of {} for this placement and buffering\n", us(time(f, "period_s")),
+                       us(time(f, "bound_s")));
     out += fmt::format("  period - formula = {} on {}: CPU sharing {} + channel instructions {} + forwarding {} + "
                        "I/O {} + scheduling {} + waiting {}\n",
                        us(time(f, "period_s") - time(f, "formula_s")), text(f, "critical_processor"),
@@ -196,6 +198,11 @@ std::string report_table(const RunReport& report) {
     out += "\nhost I/O (host-fed period - free-running period):";
     for (const VariantReport& v : report.variants) out += fmt::format(" {} {}", label(v), us(host_io(v)));
     out += "\n";
+    for (const VariantReport& v : report.variants) {
+        const auto& connections = field_as<std::vector<std::string>>(v.identity, "c004_connections");
+        if (connections.empty()) continue;
+        out += fmt::format("C004 connections made for {}: {}\n", label(v), fmt::join(connections, " "));
+    }
     for (const VariantReport& v : report.variants)
         for (const RunRow& run : v.runs) out += details(v, run);
     return out;

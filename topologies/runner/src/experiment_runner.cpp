@@ -21,8 +21,10 @@
 #include "tsim/formats/trajectory_file.hpp"
 #include "tsim/kernel/kernel.hpp"
 #include "tsim/kernel/par.hpp"
+#include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/link_graph.hpp"
 #include "tsim/network/placement.hpp"
+#include "tsim/runner/period_bound.hpp"
 #include "tsim/t805/network.hpp"
 
 namespace tsim::topologies {
@@ -345,8 +347,17 @@ VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant,
                        const HardwareSet& hardware, std::size_t samples, Feeding feeding, bool record,
                        sim::TimeWindow window) {
     if (samples < 4) throw InputError("--samples", "", fmt::format("at least 4 samples are needed to see a steady state, got {}", samples));
-    if (experiment.precision == Precision::single) return Simulation<float>(experiment, variant, robot, hardware, samples, feeding, record, window).run();
-    return Simulation<double>(experiment, variant, robot, hardware, samples, feeding, record, window).run();
+    // The platform as the program runs on it: its C004s configured for the mapping if "auto".
+    VariantSpec program = variant;
+    program.platform = program_platform(variant.mapping, robot.joints(), variant.platform);
+    VariantRun r = experiment.precision == Precision::single
+                       ? Simulation<float>(experiment, program, robot, hardware, samples, feeding, record, window).run()
+                       : Simulation<double>(experiment, program, robot, hardware, samples, feeding, record, window).run();
+    if (variant.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(program.platform);
+    const Placement placement = place_tasks(program.mapping, robot.joints(), program.platform, link_graph(program.platform));
+    r.bound = period_bound(program.platform, placement, program.mapping.buffering, r.components, hardware,
+                           experiment.precision == Precision::single ? 4 : 8);
+    return r;
 }
 
 }  // namespace tsim::topologies

@@ -51,6 +51,7 @@ RunRow run_row(const MeasuredRun& m) {
     auto& f = row.fields;
     f = {{"feeding", "", std::string(to_string(r.feeding))},
          {"period_s", "", r.period},
+         {"bound_s", "", r.bound},
          {"formula_s", "", r.formula},
          {"paper_formula_s", "", r.paper_formula},
          {"ratio", "", static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count())},
@@ -98,6 +99,7 @@ VariantReport variant_report(std::span<const MeasuredRun> runs) {
     v.identity = {{"variant", "", std::string(to_string(r.variant))},
                   {"buffering", "", std::string(to_string(r.buffering))},
                   {"platform", "", r.platform},
+                  {"c004_connections", "", r.c004_connections},
                   {"processors", "", static_cast<std::uint64_t>(r.processors)}};
     for (const MeasuredRun& m : runs) v.runs.push_back(run_row(m));
     return v;

@@ -28,9 +28,9 @@ namespace tsim::topologies {
 using JointTimes = std::vector<std::optional<sim::Picoseconds>>;
 
 // Nothing (not measured, not defined), a time, a count, a real number (a ratio, a fraction), a
-// text, times per joint, units' utilisations, or numbers per joint (torques).
+// text, times per joint, units' utilisations, numbers per joint (torques), or texts (C004 connections).
 using ReportValue = std::variant<std::monostate, sim::Picoseconds, std::uint64_t, double, std::string, JointTimes,
-                                 std::vector<UnitUse>, std::vector<double>>;
+                                 std::vector<UnitUse>, std::vector<double>, std::vector<std::string>>;
 
 struct ReportField {
     std::string name;   // with its unit: "period_s", "ratio", "samples_to_settle"
