@@ -1,5 +1,6 @@
 tsim_add_test(test_tools
   SOURCES output_file_test.cpp ${PROJECT_SOURCE_DIR}/tools/tsim/output_file.cpp
+          time_option_test.cpp ${PROJECT_SOURCE_DIR}/tools/tsim/time_option.cpp
   LIBS tsim_runner tsim_sweep tsim_programs)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools/tsim)
 
