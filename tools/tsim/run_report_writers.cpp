@@ -164,12 +164,12 @@ std::string cell_of(const ReportValue& value) {
 }
 
 // The columns of `tsim run --csv`, in their order.
-constexpr std::array<std::string_view, 14> csv_columns = {
+constexpr std::string_view csv_columns[] = {
     "variant", "platform",   "processors", "period_s", "formula_s",         "ratio",        "latency_s",
     "first_sample_s", "speedup", "efficiency", "feeding", "samples_to_settle", "settled_at_s", "buffering"};
 
 // The report columns of a sweep row, in their order (the torque error follows, sweep_metrics.cpp).
-constexpr std::array<std::string_view, 41> sweep_columns = {
+constexpr std::string_view sweep_columns[] = {
     "variant",        "platform",       "processors",        "joints",          "period_s",
     "formula_s",      "paper_formula_s", "ratio",            "formula_joint",   "latency_s",
     "first_sample_s", "feeding",        "buffering",         "first_tau_s",     "samples_to_settle",
