@@ -46,7 +46,8 @@ struct Traffic {
 struct Setup {
     int speed = 20;
     Picoseconds latency;  // C004s on the route
-    bool host_end = false;  // side 1 is the host adapter
+    bool host_end = false;  // side `host_side` is the host adapter
+    int host_side = 1;
     Traffic forward;        // side 0 -> side 1
     Traffic backward;       // side 1 -> side 0 (messages = 0: none)
 };
@@ -81,8 +82,8 @@ Outcome run(LinkModel model, const Setup& s) {
     Kernel k;
     Link link(k, LinkTiming::at(p, p.speed(s.speed).value()), s.latency);
     if (s.host_end) {
-        link.end(1).set_byte_time(nanoseconds(2125));
-        link.end(1).set_message_time(microseconds(30));
+        link.end(s.host_side).set_byte_time(nanoseconds(2125));
+        link.end(s.host_side).set_message_time(microseconds(30));
     }
     Outcome o;
     LinkChannel<int> forward(link, 0, s.forward.bytes, "0->1");
@@ -139,6 +140,20 @@ TEST_CASE("a message to or from the host adapter's end completes at the per-byte
         s.forward = Traffic{bytes, 4, Picoseconds::zero(), Picoseconds::zero(), microseconds(3), microseconds(1)};
         s.backward = Traffic{bytes, 4, microseconds(400), microseconds(400), microseconds(2), Picoseconds::zero()};
         INFO(bytes << " bytes");
+        check_same(s);
+    }
+}
+
+TEST_CASE("the host adapter sending while the transputer answers stays exact at any offset", "[link][link_model]") {
+    // Side 0 is the host: its messages take 30 us plus 2125 ns a byte at its end; the transputer
+    // answers with its own messages from every 50 ns through the host's transfer.
+    for (std::int64_t offset_ns = 0; offset_ns <= 120'000; offset_ns += 50) {
+        Setup s;
+        s.host_end = true;
+        s.host_side = 0;
+        s.forward = Traffic{24, 3, Picoseconds::zero(), Picoseconds::zero(), Picoseconds::zero(), nanoseconds(200)};
+        s.backward = Traffic{24, 2, nanoseconds(offset_ns), Picoseconds::zero(), nanoseconds(100), Picoseconds::zero()};
+        INFO("transputer answering from " << offset_ns << " ns");
         check_same(s);
     }
 }

@@ -1,5 +1,5 @@
 // Every shipped experiment (configs/experiments/*.json), every variant, host fed and free
-// running, simulated with LinkModel::per_byte and with LinkModel::per_message (the default): every
+// running, simulated with LinkModel::per_byte (the default) and with LinkModel::per_message: every
 // field of the two reports must be equal, to the picosecond, the event and the bit of each double
 // (sim/README.md, "Link model"). The runs are long enough for the steady window, and at two
 // lengths, so that transfers meet in different states of the pipelines.
@@ -78,10 +78,10 @@ TEST_CASE("every shipped experiment reports the same with the per-message and th
     for (const std::string& file : shipped_experiments()) {
         const Experiment e = read_experiment(load_json_file(file), file);
         const dynamics::Robot robot = load_robot(e.robot_path);
-        const HardwareSet per_message = load_hardware(e);
-        REQUIRE(per_message.link.model == sim::LinkModel::per_message);
-        HardwareSet per_byte = per_message;
-        per_byte.link.model = sim::LinkModel::per_byte;
+        const HardwareSet per_byte = load_hardware(e);
+        REQUIRE(per_byte.link.model == sim::LinkModel::per_byte);
+        HardwareSet per_message = per_byte;
+        per_message.link.model = sim::LinkModel::per_message;
         for (const std::size_t samples : {e.samples, std::size_t{120}})
             for (const auto& v : e.variants)
                 for (const Feeding feeding : {Feeding::host_fed, Feeding::free_running}) {

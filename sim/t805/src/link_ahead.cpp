@@ -80,26 +80,30 @@ bool Link::run_ahead(int sender) {
         if (w.data_pending_ || w.ack_pending_ || w.free_event_) return false;
     link_ahead::Plan p;
     p.bytes = out.out_remaining_;
+    const auto event_at = [&p](Picoseconds t) {  // one more event of the chain, at t
+        p.tail[p.events % link_ahead::Plan::tail_length] = t;
+        ++p.events;
+    };
     Picoseconds recognised = now();
     Picoseconds data_free = wires_[static_cast<std::size_t>(sender)].busy_until_;
     Picoseconds ack_free = wires_[static_cast<std::size_t>(1 - sender)].busy_until_;
     Picoseconds room = in.room_at_;
     for (std::size_t byte = 1;; ++byte) {
         const Picoseconds fetched = recognised + out.byte_time_;  // End::fetch_next
-        ++p.events;                                               // End::on_byte_fetched
+        event_at(fetched);                                        // End::on_byte_fetched
         Picoseconds start = fetched;
         if (fetched < data_free) {  // Wire::try_start: busy; Wire::on_free when it is free
             start = data_free;
-            ++p.events;
+            event_at(start);
         }
         data_free = start + timing_.data_packet;  // Link::start_data
         p.last_byte_end = start + latency_ + timing_.data_packet;
         const Picoseconds identified = start + latency_ + timing_.ack_start;
-        ++p.events;  // End::on_data_identified
+        event_at(identified);  // End::on_data_identified
         Picoseconds ack = identified;
         if (identified < room) {  // End::try_ack: no room yet; End::on_room when there is
             ack = room;
-            ++p.events;
+            event_at(room);
         }
         if (ack < ack_free) return false;
         p.last_ack = ack;
@@ -107,8 +111,14 @@ bool Link::run_ahead(int sender) {
         recognised = ack + latency_ + timing_.ack_packet + timing_.ack_recognition;
         room = std::max(ack, p.last_byte_end) + in.byte_time_;  // End::try_ack
         if (byte == p.bytes) break;
-        ++p.events;  // End::on_ack_recognised with bytes left
+        event_at(recognised);  // End::on_ack_recognised with bytes left
     }
+    // The tail in time order: the last min(events, tail_length) events of the chain.
+    p.tail_size = std::min<std::size_t>(p.events, link_ahead::Plan::tail_length);
+    std::array<Picoseconds, link_ahead::Plan::tail_length> ordered{};
+    for (std::size_t i = 0; i < p.tail_size; ++i)
+        ordered[i] = p.tail[(p.events - p.tail_size + i) % link_ahead::Plan::tail_length];
+    p.tail = ordered;
     p.output_done = recognised;
     p.input_done = room;
     p.data_wire_free = data_free;
@@ -119,7 +129,8 @@ bool Link::run_ahead(int sender) {
     h.active = true;
     h.sender = sender;
     h.started = now();
-    h.finish = kernel_.start_timer(p.last_ack, Action::call<&Link::finish_ahead>(*this));
+    h.stage = 0;
+    h.finish = kernel_.start_timer(p.tail[0], Action::call<&Link::finish_ahead>(*this));
     return true;
 }
 
@@ -174,10 +185,15 @@ void Link::schedule_copy_events() {
     }
 }
 
+// One event of the tail; the last one, at the last acknowledge, finishes the transfer.
 void Link::finish_ahead() {
     Ahead& h = *ahead_;
-    h.active = false;
     const link_ahead::Plan& p = h.plan;
+    if (++h.stage < p.tail_size) {
+        h.finish = kernel_.start_timer(p.tail[h.stage], Action::call<&Link::finish_ahead>(*this));
+        return;
+    }
+    h.active = false;
     // The state after the last acknowledge, as Link::start_data, Link::start_ack and End::try_ack
     // leave it.
     Wire& data_wire = wires_[static_cast<std::size_t>(h.sender)];
@@ -196,8 +212,8 @@ void Link::finish_ahead() {
     // The completions, in the order End::try_ack schedules them.
     kernel_.schedule(p.output_done, Action::call<&End::on_ack_recognised>(out));
     kernel_.schedule(p.input_done, Action::call<&End::on_last_byte_stored>(in));
-    // This one event stood for the per-byte events from the plan to the last acknowledge.
-    kernel_.count_model_events(static_cast<std::int64_t>(p.events) - 1);
+    // The tail's events stood for the per-byte events from the plan to the last acknowledge.
+    kernel_.count_model_events(static_cast<std::int64_t>(p.events - p.tail_size));
 }
 
 // Called twice. First from the receiving end's start_output, before it takes effect: its first
@@ -229,9 +245,9 @@ void Link::materialise_ahead() {
     }
     take_transfer_state(h.sender);
     schedule_copy_events();
-    // The copy's events ran in the per-byte model; the called-off finish will run as an event it
-    // did not have.
-    kernel_.count_model_events(static_cast<std::int64_t>(h.clock.executed) - 1);
+    // The copy's events ran in the per-byte model; the tail's events that ran, and the called-off
+    // one, which will still run, did not.
+    kernel_.count_model_events(static_cast<std::int64_t>(h.clock.executed) - static_cast<std::int64_t>(h.stage + 1));
 }
 
 }  // namespace tsim::sim

@@ -1,6 +1,7 @@
 #pragma once
 // Private to link.cpp and link_ahead.cpp: what LinkModel::per_message keeps per link.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -57,6 +58,13 @@ struct Plan {
     Picoseconds ack_wire_free;    // the last acknowledge's end on the receiver's wire
     Picoseconds last_byte_end;    // the last data packet's end at the receiver
     std::uint64_t events = 0;     // per-byte events from the plan to the last acknowledge, inclusive
+    // The times of the chain's last events (up to `tail_length`), the last at last_ack: the kernel
+    // runs one event at each, each scheduled by the one before, as the per-byte chain schedules
+    // them, so that the completions are scheduled at the per-byte moment and at the per-byte place
+    // among the events due then (sim/README.md, "Simulating it").
+    static constexpr std::size_t tail_length = 3;
+    std::array<Picoseconds, tail_length> tail{};
+    std::size_t tail_size = 0;
 };
 
 }  // namespace link_ahead
@@ -72,7 +80,8 @@ struct Link::Ahead {
     Picoseconds disturbed_at; // when its output started
     int sender = 0;           // the side whose output was worked out
     Picoseconds started;      // when: the sender had just recognised an acknowledge
-    TimerId finish = 0;       // the kernel event at the last acknowledge
+    TimerId finish = 0;       // the pending kernel event of the tail
+    std::size_t stage = 0;    // tail events run so far
     Clock clock;
     std::unique_ptr<Link> copy;
 };

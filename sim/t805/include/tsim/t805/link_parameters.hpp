@@ -27,13 +27,13 @@ private:
     int mbit_s_;
 };
 
-// How a link's transfers are simulated (sim/README.md, "Link model"). per_byte: every packet is
-// kernel events (a byte fetched, a data packet identified, an acknowledge recognised, a wire or
-// buffer freed). per_message: a transfer that nothing else can disturb (the other direction idle,
-// the input posted) is worked out ahead by the same per-byte rules on a private event queue, and
-// only its completion goes through the kernel; the times, the order of the completions among the
-// kernel's events and the reported event count are the per-byte model's (tested on every shipped
-// experiment). per_message is the default; per_byte stays for checking it.
+// How a link's transfers are simulated (sim/README.md, "Simulating it: per byte or per message").
+// per_byte, the default: every packet is kernel events (a byte fetched, a data packet identified,
+// an acknowledge recognised, a wire or buffer freed). per_message: a transfer that nothing else
+// can disturb (the other direction idle, the input posted) is worked out ahead by the same
+// per-byte rules and only the last events of its chain go through the kernel; same times and
+// event counts, but two events due at the same picosecond can run in another order than per byte
+// (seen in 2 of the 36 runs of configs/sweeps/processors_joints.json), so it is not the default.
 enum class LinkModel : std::uint8_t { per_byte, per_message };
 
 struct LinkParameters {
@@ -45,7 +45,7 @@ struct LinkParameters {
     double ack_recognition_bits = 0;  // after an ack's last bit, when the sender has recognised it
     Picoseconds engine_byte_time;   // link engine (DMA) time to move one byte to or from memory
     int cpu_setup_cycles = 0;       // processor cycles of an `in`/`out` that sets up a link engine
-    LinkModel model = LinkModel::per_message;  // how transfers are simulated, not a hardware value
+    LinkModel model = LinkModel::per_byte;  // how transfers are simulated, not a hardware value
 
     // The speed of `mbit_s` Mbit/s if it is one of speeds_mbit_s.
     std::optional<LinkSpeed> speed(long long mbit_s) const noexcept;
@@ -60,7 +60,7 @@ struct LinkTiming {
     Picoseconds ack_recognition;
     Picoseconds engine_byte;
     std::int64_t cpu_setup_cycles = 0;  // not a time: the CPU's clock turns it into one
-    LinkModel model = LinkModel::per_message;
+    LinkModel model = LinkModel::per_byte;
 
     static LinkTiming at(const LinkParameters& p, LinkSpeed speed);
 };
