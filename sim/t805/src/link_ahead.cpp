@@ -1,21 +1,25 @@
-// LinkModel::per_message: a transfer that nothing else can disturb, worked out ahead.
+// LinkModel::per_message: a transfer that nothing else can disturb, worked out ahead
+// (sim/README.md, "Simulating it: per byte or per message").
 //
 // When the sender has recognised an acknowledge and has bytes left, and the receiver is waiting
 // for exactly those bytes while the other direction is idle and no packet or event of the link is
 // pending, the rest of the transfer depends on nothing outside the link: one chain of events, each
 // scheduling the next (a byte fetched, its data packet started, perhaps after the wire is free,
 // identified by the receiver, acknowledged, perhaps after its buffer is free, the acknowledge
-// recognised, the next byte fetched). plan_transfer follows that chain by the rules of link.cpp
-// with the same parameters, without events, up to the receiver's acknowledge of the last byte:
-// the moment at which the per-byte model schedules the two completions (the sender's recognition
-// of that acknowledge, the receiver's storing of the byte). One kernel event at that moment takes
-// the worked-out state and schedules the completions in the per-byte order at the per-byte times.
+// recognised, the next byte fetched). run_ahead follows that chain by the rules of link.cpp with
+// the same parameters, without events, up to the receiver's acknowledge of the last byte: the
+// moment at which the per-byte model schedules the two completions (the sender's recognition of
+// that acknowledge, the receiver's storing of the byte). The kernel runs the chain's last events
+// (Plan::tail), each scheduling the next; the last takes the worked-out state and schedules the
+// completions in the per-byte order at the per-byte times.
 // The only thing that can disturb such a transfer is an output from the receiving end (its packets
-// would share the wires): that output first replays the transfer per byte up to now on a private
-// copy of the link (the very code of link.cpp, on a private queue), takes the copy's state, puts
-// its pending events into the kernel, and the transfer goes on per byte.
+// would share the wires): at its first fetch the transfer is replayed per byte up to now on a
+// private copy of the link (the very code of link.cpp, on a private queue), the link takes the
+// copy's state and its pending events go into the kernel; the transfer goes on per byte.
 // The events the per-byte model would have run are added to the kernel's count, so a report's
-// event count is the per-byte model's too.
+// event count is the per-byte model's too. What is not the per-byte model's is the order of
+// same-picosecond events of two transfers in step on different links (sim/README.md), which is
+// why per_message is not the default.
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
