@@ -22,9 +22,9 @@
 // With a recorder on the kernel, each direction records its transfers (first fetch to last ack
 // recognised) on a link track "<end name> out".
 //
-// LinkModel::per_message (link_parameters.hpp; link_ahead.cpp) runs these same rules ahead on a
-// private copy of the link for a transfer that nothing else can disturb, and schedules only its
-// completion (sim/README.md, "Link model").
+// LinkModel::per_message (link_parameters.hpp; link_ahead.cpp; not the default) works a transfer
+// that nothing else can disturb out ahead by these same rules and runs only the last events of its
+// chain in the kernel (sim/README.md, "Simulating it: per byte or per message").
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -166,7 +166,7 @@ private:
     std::array<Wire, 2> wires_;
     std::array<End, 2> ends_;
     Clock* clock_ = nullptr;        // set in a copy running ahead
-    std::unique_ptr<Ahead> ahead_;  // per_message: the copy, made at the first transfer
+    std::unique_ptr<Ahead> ahead_;  // per_message: the worked-out transfer, made at the first one
 };
 
 }  // namespace tsim::sim
