@@ -4,13 +4,13 @@ fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
 sequential            1    2751.50    2439.90  1.128    6647.99    5030.73     3/2   10723.28     1.00   1.00  fast9x1
-prediction           12     991.37     428.36  2.314    1749.46    4406.30     3/1    5824.96     2.78   0.23  fast9x2
+prediction           12     855.25     415.16  2.060    1488.21    3842.36     4/2    5661.85     3.22   0.27  fast9x2
 modified              6     825.81     406.65  2.031    1614.15    3714.79       -          -     3.33   0.56  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
 sequential            1    2656.40    2439.90  1.089    8177.82    5150.90     1/2    5150.90     1.00   1.00  fast9x1
-prediction           12     451.89     414.62  1.090    1205.21    3992.55     6/1    5901.30     5.88   0.49  fast9x2
+prediction           12     445.39     414.21  1.075    1548.01    3467.11     7/1    5455.96     5.96   0.50  fast9x2
 modified              6     490.96     406.65  1.207    1741.17    3194.53       -          -     5.41   0.90  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 95.10 prediction 539.47 modified 334.86
+host I/O (host-fed period - free-running period): sequential 95.10 prediction 409.85 modified 334.86
