@@ -5,7 +5,6 @@ add_library(tsim_t805
   src/cost.cpp
   src/cpu_parameters.cpp
   src/link.cpp
-  src/link_ahead.cpp
   src/link_parameters.cpp
   src/network.cpp
   src/transputer.cpp

@@ -3,7 +3,7 @@ tsim_add_test(test_sim
   LIBS tsim_programs tsim_formats nlohmann_json::nlohmann_json)
 
 tsim_add_test(test_link
-  SOURCES link_test.cpp link_model_test.cpp link_parameters_test.cpp link_network_test.cpp pingpong_test.cpp
+  SOURCES link_test.cpp link_parameters_test.cpp link_network_test.cpp pingpong_test.cpp
   LIBS tsim_runner tsim_sweep tsim_programs)
 
 tsim_add_test(test_cpu_parameters

@@ -4,8 +4,3 @@ tsim_add_test(test_topologies
           experiment_test.cpp runner_test.cpp breakdown_test.cpp task_code_test.cpp
           trace_window_test.cpp implementation_test.cpp
   LIBS tsim_runner tsim_sweep tsim_programs tsim_explore)
-
-# Every shipped experiment with the per-message and the per-byte link model (sim/README.md, "Link model").
-tsim_add_test(test_link_model
-  SOURCES link_model_experiments_test.cpp
-  LIBS tsim_runner tsim_sweep tsim_programs)

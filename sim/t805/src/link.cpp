@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "link_ahead.hpp"
-
 namespace tsim::sim {
 
 Link::Link(Kernel& kernel, const LinkTiming& timing, Picoseconds wire_latency, const std::array<EndName, 2>& names)
@@ -26,18 +24,6 @@ Link::Link(Kernel& kernel, const LinkTiming& timing, Picoseconds wire_latency, c
     }
 }
 
-Link::~Link() = default;
-
-Picoseconds Link::now() const noexcept { return clock_ ? clock_->now : kernel_.now(); }
-
-void Link::schedule(Picoseconds at, Action action) {
-    if (clock_) {
-        clock_->push(at, action);
-    } else {
-        kernel_.schedule(at, action);
-    }
-}
-
 // --- wires ---------------------------------------------------------------------------------------
 
 void Link::Wire::request_data() {
@@ -51,8 +37,8 @@ void Link::Wire::request_ack() {
 }
 
 void Link::Wire::try_start() {
-    Link& l = *link_;
-    if (l.now() >= busy_until_) {
+    Kernel& k = link_->kernel_;
+    if (k.now() >= busy_until_) {
         // Acks first: an ack waiting behind a data packet would stall the other direction.
         if (ack_pending_) {
             ack_pending_ = false;
@@ -64,7 +50,7 @@ void Link::Wire::try_start() {
     }
     if ((ack_pending_ || data_pending_) && !free_event_) {
         free_event_ = true;
-        l.schedule(busy_until_, Action::call<&Wire::on_free>(*this));
+        k.schedule(busy_until_, Action::call<&Wire::on_free>(*this));
     }
 }
 
@@ -75,21 +61,21 @@ void Link::Wire::on_free() {
 
 void Link::start_data(int from) {
     auto& w = wires_[static_cast<std::size_t>(from)];
-    const Picoseconds now = this->now();
+    const Picoseconds now = kernel_.now();
     w.busy_until_ = now + timing_.data_packet;
     ++w.data_packets_;
     End& receiver = end(1 - from);
     receiver.waiting_byte_end_ = now + latency_ + timing_.data_packet;
-    schedule(now + latency_ + timing_.ack_start, Action::call<&End::on_data_identified>(receiver));
+    kernel_.schedule(now + latency_ + timing_.ack_start, Action::call<&End::on_data_identified>(receiver));
 }
 
 void Link::start_ack(int from) {
     auto& w = wires_[static_cast<std::size_t>(from)];
-    const Picoseconds now = this->now();
+    const Picoseconds now = kernel_.now();
     w.busy_until_ = now + timing_.ack_packet;
     ++w.ack_packets_;
     // The ack answers the data that the other end sent on the other wire.
-    schedule(now + latency_ + timing_.ack_packet + timing_.ack_recognition,
+    kernel_.schedule(now + latency_ + timing_.ack_packet + timing_.ack_recognition,
                      Action::call<&End::on_ack_recognised>(end(1 - from)));
 }
 
@@ -98,33 +84,25 @@ void Link::start_ack(int from) {
 void Link::End::start_output(std::size_t bytes, Action done, std::string_view label) {
     if (bytes == 0) throw std::logic_error("tsim::sim::Link: an output of zero bytes");
     if (output_busy()) throw std::logic_error("tsim::sim::Link: output started while the link's output engine is busy");
-    // This output may share the wires with a transfer the other way that was worked out ahead.
-    if (link_->ahead_of(1 - side_)) link_->materialise_ahead();
     out_remaining_ = bytes;
     out_done_ = done;
     out_label_ = label;
-    Link& l = *link_;
-    out_start_ = l.now();
-    l.schedule(l.now() + message_time_ + byte_time_, Action::call<&End::on_byte_fetched>(*this));
+    Kernel& k = link_->kernel_;
+    out_start_ = k.now();
+    k.schedule(k.now() + message_time_ + byte_time_, Action::call<&End::on_byte_fetched>(*this));
 }
 
-void Link::End::on_byte_fetched() {
-    // The first packet of an output that meets a transfer the other way worked out ahead.
-    if (link_->ahead_of(1 - side_)) link_->materialise_ahead();
-    link_->wires_[static_cast<std::size_t>(side_)].request_data();
-}
+void Link::End::on_byte_fetched() { link_->wires_[static_cast<std::size_t>(side_)].request_data(); }
 
 void Link::End::on_ack_recognised() {
-    Link& l = *link_;
+    Kernel& k = link_->kernel_;
     if (--out_remaining_ == 0) {
-        if (recording_) l.kernel_.recorder()->record(track_, Activity::transfer, out_start_, l.now(), out_label_);
+        if (recording_) k.recorder()->record(track_, Activity::transfer, out_start_, k.now(), out_label_);
         out_done_();
         return;
     }
-    if (!l.run_ahead(side_)) fetch_next();
+    k.schedule(k.now() + byte_time_, Action::call<&End::on_byte_fetched>(*this));
 }
-
-void Link::End::fetch_next() { link_->schedule(link_->now() + byte_time_, Action::call<&End::on_byte_fetched>(*this)); }
 
 // --- input engine --------------------------------------------------------------------------------
 
@@ -134,7 +112,7 @@ void Link::End::start_input(std::size_t bytes, Action done) {
     in_unacked_ = bytes;
     in_done_ = done;
     // The first byte can be taken only after the per-message time (zero for a link engine).
-    room_at_ = std::max(room_at_, link_->now() + message_time_);
+    room_at_ = std::max(room_at_, link_->kernel_.now() + message_time_);
     try_ack();  // a byte may already be waiting in the buffer
 }
 
@@ -150,21 +128,21 @@ void Link::End::on_room() {
 
 void Link::End::try_ack() {
     if (!byte_waiting_ || in_unacked_ == 0) return;  // no byte, or nobody to take it: hold it
-    Link& l = *link_;
-    if (l.now() < room_at_) {
+    Kernel& k = link_->kernel_;
+    if (k.now() < room_at_) {
         if (!room_event_) {
             room_event_ = true;
-            l.schedule(room_at_, Action::call<&End::on_room>(*this));
+            k.schedule(room_at_, Action::call<&End::on_room>(*this));
         }
         return;
     }
     byte_waiting_ = false;
     link_->wires_[static_cast<std::size_t>(side_)].request_ack();
     // The byte goes to memory once it has fully arrived (and, if it was held, now).
-    room_at_ = std::max(l.now(), waiting_byte_end_) + byte_time_;
+    room_at_ = std::max(k.now(), waiting_byte_end_) + byte_time_;
     if (--in_unacked_ == 0) {
         in_completing_ = true;
-        l.schedule(room_at_, Action::call<&End::on_last_byte_stored>(*this));
+        k.schedule(room_at_, Action::call<&End::on_last_byte_stored>(*this));
     }
 }
 

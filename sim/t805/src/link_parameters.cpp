@@ -23,7 +23,6 @@ LinkTiming LinkTiming::at(const LinkParameters& p, LinkSpeed speed) {
     t.ack_recognition = bits(p.ack_recognition_bits);
     t.engine_byte = p.engine_byte_time;
     t.cpu_setup_cycles = p.cpu_setup_cycles;
-    t.model = p.model;
     return t;
 }
 

@@ -90,12 +90,6 @@ public:
     // co_await kernel.until(t): suspends the calling process until time t (now if t is past).
     DelayAwaiter until(Picoseconds t) noexcept { return DelayAwaiter{*this, t > now_ ? t - now_ : Picoseconds::zero()}; }
 
-    // For a model that works some of its events out without scheduling them (sim/t805's links,
-    // LinkModel::per_message): it adds the events its detailed model would have run, less any it
-    // ran that the detailed model would not have, so that RunResult::events, which reports count,
-    // does not depend on how the model was simulated.
-    void count_model_events(std::int64_t n) noexcept { events_ += static_cast<std::uint64_t>(n); }
-
     // Wakes `s` (see sim::wake) at time `at`.
     void wake_at(Picoseconds at, ProcessState& s);
 

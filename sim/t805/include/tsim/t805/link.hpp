@@ -21,14 +21,9 @@
 //   stored. `wire_latency` is added to every packet's arrival (the C004 crossbar's per-packet delay).
 // With a recorder on the kernel, each direction records its transfers (first fetch to last ack
 // recognised) on a link track "<end name> out".
-//
-// LinkModel::per_message (link_parameters.hpp; link_ahead.cpp; not the default) works a transfer
-// that nothing else can disturb out ahead by these same rules and runs only the last events of its
-// chain in the kernel (sim/README.md, "Simulating it: per byte or per message").
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <string_view>
 
@@ -89,7 +84,6 @@ public:
     private:
         friend class Link;
         friend class Wire;
-        void fetch_next();
         void on_byte_fetched();
         void on_ack_recognised();
         void on_data_identified();
@@ -128,7 +122,6 @@ public:
          const std::array<EndName, 2>& names = {EndName{"link", "end0"}, EndName{"link", "end1"}});
     Link(const Link&) = delete;
     Link& operator=(const Link&) = delete;
-    ~Link();
 
     End& end(int side) noexcept { return ends_[static_cast<std::size_t>(side)]; }
     const Wire& wire(int from_side) const noexcept { return wires_[static_cast<std::size_t>(from_side)]; }
@@ -136,37 +129,14 @@ public:
     Picoseconds wire_latency() const noexcept { return latency_; }
 
 private:
-    struct Ahead;  // link_ahead.cpp
-    struct Clock;
-    // A private copy that runs a transfer ahead on `clock` instead of the kernel.
-    Link(const Link& real, Clock& clock);
-
     void start_data(int from);
     void start_ack(int from);
-    // The kernel's time and scheduling, or the private clock's for a copy running ahead.
-    Picoseconds now() const noexcept;
-    void schedule(Picoseconds at, Action action);
-
-    // LinkModel::per_message (link_ahead.cpp). After `sender` has recognised an ack with bytes
-    // still to send: works the rest of the transfer out ahead if nothing can disturb it.
-    bool run_ahead(int sender);
-    // At the last acknowledge: takes the worked-out state and schedules the completions.
-    void finish_ahead();
-    // The other direction starts an output during a transfer worked out ahead: the state of the
-    // per-byte model now, its pending events scheduled in the kernel, and per byte from here on.
-    void materialise_ahead();
-    bool ahead_of(int side) const noexcept;
-    void start_copy(int sender, Picoseconds at);
-    void take_transfer_state(int sender);
-    void schedule_copy_events();
 
     Kernel& kernel_;
     LinkTiming timing_;
     Picoseconds latency_;
     std::array<Wire, 2> wires_;
     std::array<End, 2> ends_;
-    Clock* clock_ = nullptr;        // set in a copy running ahead
-    std::unique_ptr<Ahead> ahead_;  // per_message: the worked-out transfer, made at the first one
 };
 
 }  // namespace tsim::sim

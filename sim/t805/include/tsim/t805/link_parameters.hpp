@@ -27,15 +27,6 @@ private:
     int mbit_s_;
 };
 
-// How a link's transfers are simulated (sim/README.md, "Simulating it: per byte or per message").
-// per_byte, the default: every packet is kernel events (a byte fetched, a data packet identified,
-// an acknowledge recognised, a wire or buffer freed). per_message: a transfer that nothing else
-// can disturb (the other direction idle, the input posted) is worked out ahead by the same
-// per-byte rules and only the last events of its chain go through the kernel; same times and
-// event counts, but two events due at the same picosecond can run in another order than per byte
-// (seen in 2 of the 36 runs of configs/sweeps/processors_joints.json), so it is not the default.
-enum class LinkModel : std::uint8_t { per_byte, per_message };
-
 struct LinkParameters {
     std::vector<int> speeds_mbit_s;  // the selectable link speeds, Mbit/s (each divides 10^6 ps)
     int links_per_transputer = 0;   // link interfaces of one transputer
@@ -45,7 +36,6 @@ struct LinkParameters {
     double ack_recognition_bits = 0;  // after an ack's last bit, when the sender has recognised it
     Picoseconds engine_byte_time;   // link engine (DMA) time to move one byte to or from memory
     int cpu_setup_cycles = 0;       // processor cycles of an `in`/`out` that sets up a link engine
-    LinkModel model = LinkModel::per_byte;  // how transfers are simulated, not a hardware value
 
     // The speed of `mbit_s` Mbit/s if it is one of speeds_mbit_s.
     std::optional<LinkSpeed> speed(long long mbit_s) const noexcept;
@@ -60,7 +50,6 @@ struct LinkTiming {
     Picoseconds ack_recognition;
     Picoseconds engine_byte;
     std::int64_t cpu_setup_cycles = 0;  // not a time: the CPU's clock turns it into one
-    LinkModel model = LinkModel::per_byte;
 
     static LinkTiming at(const LinkParameters& p, LinkSpeed speed);
 };
