@@ -26,3 +26,10 @@ add_test(NAME "check-model: the shipped model reproduces every published figure 
 add_test(NAME "check-model: a figure outside its tolerance exits with code 4"
   COMMAND sh -c "\"$1\" check-model --measurements tests/data/measurements_off.json > /dev/null; test $? -eq 4" sh $<TARGET_FILE:tsim>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# tsim explore end to end: deterministic whatever --jobs; its --out files reproduce the best under tsim run.
+tsim_add_test(test_explore_command
+  SOURCES explore_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_explore_command PRIVATE TSIM_BINARY="$<TARGET_FILE:tsim>")
+add_dependencies(test_explore_command tsim)

@@ -1,17 +1,24 @@
-// tsim explore EXPERIMENT: simulates the design space of one variant of an experiment on its
-// platform (topologies/explore/include/tsim/explore/design_space.hpp: the generated placement
-// folded onto 1 .. the needed processors, single- and double-buffered, the C004s configured for
-// each) and prints every candidate and the Pareto front of processors against period. The first
-// part of issue 12's explore: the search is exhaustive over that space.
+// tsim explore EXPERIMENT: searches the design space of one variant of an experiment on its
+// platform (topologies/explore: the generated placement folded onto 1 .. the needed processors,
+// single- and double-buffered, the C004s configured for each), every candidate it takes
+// simulated, within a budget of runs (exhaustive when the space is within it, a seeded local
+// search beyond: search.hpp); prints the candidates, the Pareto front of processors against the
+// objective and the best, and with --out writes the best as files `tsim run` reproduces.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "tsim/explore/design_space.hpp"
+#include "output_file.hpp"
+#include "tsim/explore/candidate_files.hpp"
+#include "tsim/explore/search.hpp"
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/experiment_runner.hpp"
@@ -20,15 +27,20 @@ namespace tsim::tools {
 
 namespace {
 
+namespace fs = std::filesystem;
 using namespace tsim::topologies;
 using Json = nlohmann::ordered_json;
 
 struct ExploreOptions {
     std::string experiment;
     std::string variant = "prediction";
+    std::string objective = "period";
     std::string feeding = "free_running";
-    std::size_t samples = 20;
+    std::size_t samples = 0;  // 0: the experiment's
+    std::size_t budget = 200;
+    std::uint64_t seed = 1;
     unsigned jobs = 1;
+    std::string out;
     std::string format = "table";
 };
 
@@ -43,48 +55,133 @@ const VariantSpec& chosen_variant(const Experiment& e, const std::string& name) 
     throw InputError("--variant", name, fmt::format("experiment {} has no {} variant", e.name, name));
 }
 
-Json point_json(const Evaluated& x) {
-    return {{"processors", x.run->processors}, {"buffering", buffering_name(x.candidate)},
-            {"period_s", x.run->period.seconds()}, {"latency_s", x.run->latency.seconds()},
-            {"bound_s", x.run->bound.seconds()}, {"c004_connections", x.run->c004_connections}};
+Objective parse_objective(const std::string& name) {
+    if (name == "period") return Objective::period;
+    if (name == "latency") return Objective::latency;
+    throw InputError("--objective", name, "expected period or latency");
 }
 
-std::string report_json(const std::vector<Evaluated>& all, const std::vector<std::size_t>& front) {
-    Json out = {{"method", "exhaustive"}, {"evaluated", all.size()}, {"front", Json::array()}};
-    for (const std::size_t k : front) out["front"].push_back(point_json(all[k]));
-    out["best"] = point_json(all[front.back()]);
+Feeding parse_feeding(const std::string& name) {
+    if (name == "host_fed") return Feeding::host_fed;
+    if (name == "free_running") return Feeding::free_running;
+    throw InputError("--feeding", name, "expected host_fed or free_running");
+}
+
+// --out DIR checked before the search (so a bad folder fails at once, not after every run): an
+// existing writable folder, or a path whose parent is one (the folder is made after the search).
+void check_out_dir(const std::string& dir) {
+    std::error_code ec;
+    const fs::path path(dir);
+    if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw InputError("--out", dir, "exists and is not a folder");
+    const fs::path folder = fs::exists(path, ec) ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
+    if (!fs::exists(folder, ec)) throw InputError("--out", dir, fmt::format("folder {} does not exist", folder.string()));
+    if (!fs::is_directory(folder, ec)) throw InputError("--out", dir, fmt::format("{} is not a folder", folder.string()));
+    if (::access(folder.c_str(), W_OK) != 0) throw InputError("--out", dir, fmt::format("folder {} is not writable", folder.string()));
+}
+
+// The three files, each through a temporary file renamed onto it once all are written.
+void write_candidate(const std::string& dir, const CandidateFiles& files) {
+    std::error_code ec;
+    fs::create_directory(dir, ec);
+    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
+    OutputFile platform((fs::path(dir) / candidate_platform_file).string());
+    OutputFile mapping((fs::path(dir) / candidate_mapping_file).string());
+    OutputFile experiment((fs::path(dir) / candidate_experiment_file).string());
+    platform.stream() << files.platform.dump(2) << "\n";
+    mapping.stream() << files.mapping.dump(2) << "\n";
+    experiment.stream() << files.experiment.dump(2) << "\n";
+    platform.commit();
+    mapping.commit();
+    experiment.commit();
+}
+
+Json point_json(const Evaluated& x) {
+    const VariantRun& r = *x.run;
+    return {{"processors", r.processors}, {"buffering", buffering_name(x.candidate)}, {"period_s", r.period.seconds()},
+            {"latency_s", r.latency.seconds()}, {"formula_s", r.formula.seconds()},
+            {"ratio", static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count())},
+            {"bound_s", r.bound.seconds()}, {"c004_connections", r.c004_connections}};
+}
+
+struct Report {
+    const Experiment& experiment;
+    const VariantSpec& variant;
+    const ExploreOptions& options;
+    const SearchLimits& limits;
+    const SearchResult& result;
+    std::string written;  // the best's experiment file, or "" without --out
+};
+
+std::string report_json(const Report& rep) {
+    const SearchResult& r = rep.result;
+    Json best = point_json(r.evaluated[r.front.back()]);
+    best["experiment"] = rep.written.empty() ? Json(nullptr) : Json(rep.written);
+    Json out = {{"experiment", rep.experiment.name}, {"variant", to_string(rep.variant.variant)},
+                {"platform", rep.variant.platform.name}, {"feeding", rep.options.feeding},
+                {"objective", rep.options.objective}, {"method", r.exhaustive ? "exhaustive" : "heuristic"},
+                {"why", method_sentence(r, rep.limits)}, {"space", r.space}, {"budget", rep.limits.budget},
+                {"seed", rep.limits.seed}, {"best", best}, {"front", Json::array()},
+                {"evaluated", r.evaluated.size()}, {"bound_s", r.bound.seconds()}, {"candidates", Json::array()}};
+    for (const std::size_t k : r.front) out["front"].push_back(point_json(r.evaluated[k]));
+    for (const auto& x : r.evaluated) {
+        Json c = x.run ? point_json(x) : Json{{"processors", x.candidate.processors}, {"buffering", buffering_name(x.candidate)}};
+        c["deadlock"] = !x.run.has_value();
+        out["candidates"].push_back(std::move(c));
+    }
     return out.dump() + "\n";
 }
 
-std::string report_table(const Experiment& e, const VariantSpec& v, const std::string& feeding,
-                         const std::vector<Evaluated>& all, const std::vector<std::size_t>& front) {
-    std::string out = fmt::format("{}: {} on {}, {}, {} candidates, exhaustive search (times in microseconds)\n", e.name,
-                                  to_string(v.variant), v.platform.name, feeding, all.size());
-    out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10}  {}\n", "procs", "buffering", "period", "latency", "bound", "front");
-    for (std::size_t k = 0; k < all.size(); ++k) {
-        const Evaluated& x = all[k];
-        const bool on_front = std::find(front.begin(), front.end(), k) != front.end();
+std::string report_table(const Report& rep) {
+    const SearchResult& r = rep.result;
+    std::string out = fmt::format("{}: {} on {}, {}, objective {} (times in microseconds)\n{}\n", rep.experiment.name,
+                                  to_string(rep.variant.variant), rep.variant.platform.name, rep.options.feeding,
+                                  rep.options.objective, method_sentence(r, rep.limits));
+    out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "buffering", "period", "latency", "formula",
+                       "ratio", "bound", "front");
+    for (std::size_t k = 0; k < r.evaluated.size(); ++k) {
+        const Evaluated& x = r.evaluated[k];
         if (!x.run) {
             out += fmt::format("{:>5} {:<9} {:>10}\n", x.candidate.processors, buffering_name(x.candidate), "deadlock");
             continue;
         }
-        out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10}{}\n", x.run->processors, buffering_name(x.candidate),
-                           us(x.run->period), us(x.run->latency), us(x.run->bound), on_front ? "  *" : "");
+        const bool on_front = std::find(r.front.begin(), r.front.end(), k) != r.front.end();
+        const double ratio = static_cast<double>(x.run->period.count()) / static_cast<double>(x.run->formula.count());
+        out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors, buffering_name(x.candidate),
+                           us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
+                           on_front ? "  *" : "");
     }
+    const Evaluated& best = r.evaluated[r.front.back()];
+    out += fmt::format("best: {} processors, {}-buffered: period {}, latency {}; lowest bound of the candidates run {} "
+                       "(best period / bound {:.3f})\n",
+                       best.run->processors, buffering_name(best.candidate), us(best.run->period), us(best.run->latency),
+                       us(r.bound), static_cast<double>(best.run->period.count()) / static_cast<double>(r.bound.count()));
+    if (!rep.written.empty()) out += fmt::format("written: {} (tsim run {})\n", rep.written, rep.written);
     return out;
 }
 
 int explore(const ExploreOptions& o) {
+    const Objective objective = parse_objective(o.objective);
+    const Feeding feeding = parse_feeding(o.feeding);
+    if (o.budget == 0) throw InputError("--budget", "0", "must be at least 1 (the candidates simulated)");
+    if (!o.out.empty()) check_out_dir(o.out);
     const std::string file = locate("", o.experiment);
-    const Experiment e = read_experiment(load_json_file(file), file);
+    const auto document = load_json_file(file);
+    const Experiment e = read_experiment(document, file);
     const VariantSpec& v = chosen_variant(e, o.variant);
     const dynamics::Robot robot = load_robot(e.robot_path);
     const HardwareSet hardware = load_hardware(e);
-    const Feeding feeding = o.feeding == "host_fed" ? Feeding::host_fed : Feeding::free_running;
-    const auto all = evaluate_all(e, v, robot, hardware, o.samples, feeding, o.jobs);
-    const auto front = pareto_front(all);
-    if (front.empty()) throw SimulatedDeadlock(fmt::format("{}: every candidate of the {} variant deadlocked", file, o.variant));
-    const std::string text = o.format == "json" ? report_json(all, front) : report_table(e, v, o.feeding, all, front);
+    const std::size_t samples = o.samples == 0 ? e.samples : o.samples;
+    const SearchLimits limits{objective, o.budget, o.seed};
+    const SearchResult result = search({e, v, robot, hardware, samples, feeding, o.jobs}, limits);
+    if (result.front.empty())
+        throw SimulatedDeadlock(fmt::format("{}: every candidate of the {} variant that was simulated deadlocked", file, o.variant));
+    Report rep{e, v, o, limits, result, ""};
+    if (!o.out.empty()) {
+        const Candidate& best = result.evaluated[result.front.back()].candidate;
+        write_candidate(o.out, candidate_files(document, e, candidate_variant(v, best, robot.joints()), samples, o.out));
+        rep.written = (fs::path(o.out) / candidate_experiment_file).string();
+    }
+    const std::string text = o.format == "json" ? report_json(rep) : report_table(rep);
     std::fputs(text.c_str(), stdout);
     return exit_ok;
 }
@@ -94,16 +191,26 @@ int explore(const ExploreOptions& o) {
 void register_explore(CLI::App& app, CommandRunner& runner) {
     auto* cmd = app.add_subcommand(
         "explore",
-        "Simulate the design space of one variant on its platform: the generated placement folded onto 1 .. the\n"
-        "processors it needs, single- and double-buffered, the C004s configured for each; print every candidate\n"
-        "(period, latency, lower bound) and mark the Pareto front of processors against period (*). Exhaustive.\n"
-        "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --jobs 2");
+        "Search the design space of one variant on its platform for the best network: the generated placement\n"
+        "folded onto 1 .. the processors it needs, single- and double-buffered, the C004s configured for each.\n"
+        "Every candidate searched is simulated. Exhaustive when the space has at most --budget candidates;\n"
+        "beyond, a seeded local search (the variant's own layout, then the neighbours of the Pareto front, then\n"
+        "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
+        "Pareto front of processors against the objective (*), and the best; --out DIR writes the best as\n"
+        "DIR/platform.json, DIR/mapping.json and DIR/experiment.json, which `tsim run DIR/experiment.json` runs\n"
+        "with exactly the period found.\n"
+        "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
+        "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();
     cmd->add_option("EXPERIMENT", o->experiment, "experiment file (JSON)")->required();
     cmd->add_option("--variant", o->variant, "the variant explored (its entry in the experiment gives the platform)");
-    cmd->add_option("--feeding", o->feeding, "host_fed or free_running")->check(CLI::IsMember({"host_fed", "free_running"}));
-    cmd->add_option("--samples", o->samples, "samples simulated per candidate")->check(CLI::Range(4, 1000000));
+    cmd->add_option("--objective", o->objective, "period or latency: what the best minimises");
+    cmd->add_option("--feeding", o->feeding, "host_fed or free_running: how every candidate is fed");
+    cmd->add_option("--budget", o->budget, "at most this many candidates simulated (at least 1)");
+    cmd->add_option("--seed", o->seed, "seed of the heuristic's picks (used only when the space exceeds the budget)");
+    cmd->add_option("--samples", o->samples, "samples simulated per candidate (default: the experiment's)")->check(CLI::Range(4, 1000000));
     cmd->add_option("--jobs", o->jobs, "threads; the output is the same whatever the number")->check(CLI::Range(1, 256));
+    cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->callback([&runner, o] { runner = [o] { return explore(*o); }; });
 }

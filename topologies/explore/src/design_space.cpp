@@ -40,16 +40,20 @@ VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidat
     v.mapping = m;
     if (platform.crossbars_auto) {
         const Placement placed = place_tasks(m, joints, platform, graph);
-        for (auto& c : assign_crossbars(platform, placed.node_of_task, joints)) v.platform.connections.push_back(std::move(c));
+        auto& connections = v.platform.connections;
+        const auto host = std::find_if(connections.begin(), connections.end(),
+                                       [](const Connection& c) { return c.kind == ConnectionKind::host; });
+        const auto at = static_cast<std::ptrdiff_t>(host - connections.begin());
+        auto made = assign_crossbars(platform, placed.node_of_task, joints);
+        connections.insert(connections.begin() + at, std::make_move_iterator(made.begin()), std::make_move_iterator(made.end()));
         v.platform.crossbars_auto = false;
     }
     return v;
 }
 
-std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
-                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs) {
-    const std::size_t joints = robot.joints();
-    const auto space = design_space(base.variant, joints, base.platform.processors.size());
+std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Candidate>& space) {
+    const VariantSpec& base = s.base;
+    const std::size_t joints = s.robot.joints();
     std::vector<std::optional<Evaluated>> results(space.size());
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
@@ -59,7 +63,7 @@ std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantS
             try {
                 const VariantSpec v = candidate_variant(base, space[k], joints);
                 try {
-                    VariantRun r = run_variant(experiment, v, robot, hardware, samples, feeding);
+                    VariantRun r = run_variant(s.experiment, v, s.robot, s.hardware, s.samples, s.feeding);
                     // Made here for the candidate (run_variant lists only those it makes itself).
                     if (base.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(v.platform);
                     results[k] = Evaluated{space[k], std::move(r)};
@@ -73,7 +77,7 @@ std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantS
         }
     };
     std::vector<std::thread> threads;
-    for (unsigned j = 1; j < std::max(1u, jobs); ++j) threads.emplace_back(worker);
+    for (unsigned j = 1; j < std::max(1u, s.jobs); ++j) threads.emplace_back(worker);
     worker();
     for (auto& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
@@ -82,20 +86,31 @@ std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantS
     return out;
 }
 
-std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated) {
+std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
+                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs) {
+    return evaluate({experiment, base, robot, hardware, samples, feeding, jobs},
+                    design_space(base.variant, robot.joints(), base.platform.processors.size()));
+}
+
+sim::Picoseconds objective_of(const VariantRun& run, Objective objective) {
+    return objective == Objective::period ? run.period : run.latency;
+}
+
+std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated, Objective objective) {
     std::vector<std::size_t> order;
     for (std::size_t k = 0; k < evaluated.size(); ++k)
         if (evaluated[k].run) order.push_back(k);
-    // By processors, then period, then candidate order: a point is on the front when its period
-    // is shorter than that of every point before it.
+    // By processors, then objective, then candidate order: a point is on the front when its
+    // objective is smaller than that of every point before it.
+    const auto value = [&](std::size_t k) { return objective_of(*evaluated[k].run, objective); };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         const VariantRun& ra = *evaluated[a].run;
         const VariantRun& rb = *evaluated[b].run;
-        return ra.processors != rb.processors ? ra.processors < rb.processors : ra.period < rb.period;
+        return ra.processors != rb.processors ? ra.processors < rb.processors : value(a) < value(b);
     });
     std::vector<std::size_t> front;
     for (const std::size_t k : order)
-        if (front.empty() || evaluated[k].run->period < evaluated[front.back()].run->period) front.push_back(k);
+        if (front.empty() || value(k) < value(front.back())) front.push_back(k);
     return front;
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-// The first part of `tsim explore` (issue 12, point 3; not a command yet): the design space of
-// one variant on one platform, every candidate simulated. A candidate is the variant's generated
+// The design space of `tsim explore` (issue 12, point 3): the candidates of one variant on one
+// platform, each simulated. A candidate is the variant's generated
 // placement folded onto P processors (consecutive tasks share a CPU, as "fold" does: slot s of the
 // `needed` goes to processor s * P / needed along the pipeline order), for P = 1 .. the processors
 // the variant needs (at most the platform's), single- or double-buffered, its C004s configured
 // for that placement when the platform's are "auto" (crossbar_assignment.hpp). The space has at
-// most 2 x 2N candidates, so the search is exhaustive: every candidate is run, none estimated.
-// Not searched yet: other placements than the folded pipeline, task order and priority on a
+// most 2 x 2N candidates; search.hpp decides which of them are run (all, within the budget), none
+// is estimated. Not searched yet: other placements than the folded pipeline, task order and priority on a
 // shared processor, the number of boards.
 #include <cstddef>
 #include <optional>
@@ -29,7 +29,9 @@ std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::si
 
 // The variant as the candidate runs it: an explicit mapping of the folded placement on `base`'s
 // platform, with the C004 connections made for it if the platform's are "auto" (then written, so
-// the run uses them as they are).
+// the run uses them as they are). They go where reading a platform file that lists them would put
+// them (after the cables, before the host's connection), so that the candidate written as files
+// (candidate_files.hpp) routes exactly as it ran.
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints);
 
 // A candidate's run, or none when it deadlocked (single-buffered messages sharing a link can
@@ -39,14 +41,32 @@ struct Evaluated {
     std::optional<VariantRun> run;
 };
 
-// Every candidate simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in
-// candidate order, so the same whatever `jobs`. Bad input (InputError) is rethrown.
+// What one evaluation needs besides the candidates.
+struct EvaluationSetting {
+    const Experiment& experiment;
+    const VariantSpec& base;
+    const dynamics::Robot& robot;
+    const HardwareSet& hardware;
+    std::size_t samples = 0;
+    Feeding feeding = Feeding::free_running;
+    unsigned jobs = 1;
+};
+
+// `candidates` simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in
+// the candidates' order, so the same whatever `jobs`. Bad input (InputError) is rethrown.
+std::vector<Evaluated> evaluate(const EvaluationSetting& setting, const std::vector<Candidate>& candidates);
+// Every candidate of the design space, in its order.
 std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
                                     const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs);
 
-// The indices of the Pareto front of processors (used by F and B tasks) against period, among the
-// candidates that ran: no other candidate has at most as many processors and a shorter period, or fewer and one as short;
-// ascending by processors, and of equal points the first in candidate order.
-std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated);
+// What the search minimises: the steady-state period or the latency (the run report's).
+enum class Objective { period, latency };
+sim::Picoseconds objective_of(const VariantRun& run, Objective objective);
+
+// The indices of the Pareto front of processors (used by F and B tasks) against the objective,
+// among the candidates that ran: no other candidate has at most as many processors and a smaller
+// objective, or fewer and one as small; ascending by processors (so the last is the best), and
+// of equal points the first in candidate order.
+std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated, Objective objective = Objective::period);
 
 }  // namespace tsim::topologies

@@ -1,0 +1,101 @@
+// The search of `tsim explore` (search.hpp) and the best written as files (candidate_files.hpp):
+// within the budget it runs the whole space; beyond it, exactly the budget, the variant's own
+// layout first, the same candidates whatever the threads; the best is the smallest objective of
+// what ran (found here by a plain scan); the files of a candidate, read back as an experiment
+// and run the ordinary way, give exactly its period (both from simulated events).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+
+#include "runner_test_support.hpp"
+#include "support/scratch_dir.hpp"
+#include "tsim/explore/candidate_files.hpp"
+#include "tsim/explore/search.hpp"
+
+using namespace tsim::topologies;
+using tsim::topologies::test::source_path;
+
+namespace {
+
+struct Setup {
+    std::string file = source_path("configs/experiments/fast9_puma560.json");
+    nlohmann::json document = load_json_file(file);
+    Experiment experiment = read_experiment(document, file);
+    tsim::dynamics::Robot robot = load_robot(experiment.robot_path);
+    HardwareSet hardware = load_hardware(experiment);
+    const VariantSpec& prediction() const { return experiment.variants[1]; }
+};
+
+// The experiment's 20 samples: fewer leave too short a steady window (at 8 some periods fall below
+// the bound, the start-up not yet over).
+constexpr std::size_t samples = 20;
+
+}  // namespace
+
+TEST_CASE("a space within the budget is searched exhaustively", "[explore]") {
+    const Setup s;
+    const SearchResult r = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 24, 1});
+    CHECK(r.exhaustive);
+    CHECK(r.space == 24);
+    CHECK(r.evaluated.size() == 24);
+}
+
+TEST_CASE("beyond the budget the search runs exactly the budget, the variant's own layout first, whatever the threads",
+          "[explore]") {
+    const Setup s;
+    const SearchLimits limits{Objective::period, 7, 5};
+    const auto one = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 1}, limits);
+    const auto two = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 2}, limits);
+    CHECK_FALSE(one.exhaustive);
+    REQUIRE(one.evaluated.size() == 7);
+    REQUIRE(two.evaluated.size() == 7);
+    std::size_t own_layout = 0;
+    for (std::size_t k = 0; k < 7; ++k) {
+        CHECK(one.evaluated[k].candidate.processors == two.evaluated[k].candidate.processors);
+        CHECK(one.evaluated[k].candidate.buffering == two.evaluated[k].candidate.buffering);
+        REQUIRE(one.evaluated[k].run.has_value() == two.evaluated[k].run.has_value());
+        if (one.evaluated[k].run) CHECK(one.evaluated[k].run->period == two.evaluated[k].run->period);
+        if (one.evaluated[k].candidate.processors == 12) ++own_layout;
+    }
+    CHECK(own_layout == 2);
+    CHECK(one.front == two.front);
+}
+
+TEST_CASE("the best of the search is the smallest objective among the candidates that ran", "[explore]") {
+    const Setup s;
+    for (const Objective objective : {Objective::period, Objective::latency}) {
+        const auto r = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 2}, {objective, 200, 1});
+        REQUIRE(!r.front.empty());
+        const auto& best = *r.evaluated[r.front.back()].run;
+        for (const auto& e : r.evaluated)
+            if (e.run) {
+                CHECK(objective_of(best, objective) <= objective_of(*e.run, objective));
+                CHECK(r.bound <= e.run->bound);
+            }
+    }
+}
+
+TEST_CASE("a candidate written as files runs under the ordinary experiment reader with exactly its period", "[explore]") {
+    const Setup s;
+    const tsim::test::ScratchDir dir("explore_files");
+    for (const Candidate c : {Candidate{12, Buffering::double_}, Candidate{5, Buffering::double_}, Candidate{8, Buffering::single}}) {
+        const VariantSpec v = candidate_variant(s.prediction(), c, s.robot.joints());
+        const VariantRun ran = run_variant(s.experiment, v, s.robot, s.hardware, samples, Feeding::free_running);
+        const CandidateFiles files = candidate_files(s.document, s.experiment, v, samples, dir.dir.string());
+        std::ofstream(dir / candidate_platform_file) << files.platform.dump();
+        std::ofstream(dir / candidate_mapping_file) << files.mapping.dump();
+        std::ofstream(dir / candidate_experiment_file) << files.experiment.dump();
+        const std::string path = dir / candidate_experiment_file;
+        const Experiment back = read_experiment(load_json_file(path), path);
+        REQUIRE(back.variants.size() == 1);
+        CHECK_FALSE(back.variants[0].platform.crossbars_auto);
+        CHECK(back.samples == samples);
+        const VariantRun again = run_variant(back, back.variants[0], load_robot(back.robot_path), load_hardware(back), back.samples,
+                                             Feeding::free_running);
+        INFO("candidate of " << c.processors << " processors, " << to_string(c.buffering));
+        CHECK(again.period == ran.period);
+        CHECK(again.latency == ran.latency);
+        CHECK(again.processors == ran.processors);
+    }
+}

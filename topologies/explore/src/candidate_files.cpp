@@ -1,0 +1,88 @@
+#include "tsim/explore/candidate_files.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "tsim/formats/config_files.hpp"
+#include "tsim/formats/json_reader.hpp"
+
+namespace tsim::topologies {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The JSON value a Location names (a whole file, or an object inside one).
+json document_at(const Location& where) {
+    const json file = load_json_file(where.file);
+    return where.pointer.empty() ? file : file.at(json::json_pointer(where.pointer));
+}
+
+// `path` as a file in `out_dir` names it: relative to out_dir, or the built-in path as it is.
+std::string path_from(const std::string& out_dir, const std::string& path) {
+    if (is_built_in(path)) return path;
+    const fs::path relative = fs::absolute(path).lexically_normal().lexically_relative(fs::absolute(out_dir).lexically_normal());
+    return relative.empty() ? fs::absolute(path).generic_string() : relative.generic_string();
+}
+
+// "T0.3": a port's processor name without its board instance, and its link.
+std::string local_port(const Platform& p, const Port& port) {
+    const std::string& name = p.processors.at(port.node).name;
+    return fmt::format("{}.{}", name.substr(name.find('.') + 1), port.link);
+}
+
+// The platform's C004 connections as "c004" settings, one per board in order of first use.
+json crossbar_settings(const Platform& p) {
+    json out = json::array();
+    for (const auto& c : p.connections) {
+        if (c.kind != ConnectionKind::crossbar) continue;
+        const std::string& board = p.boards.at(p.processors.at(c.a.node).board).instance;
+        auto it = std::find_if(out.begin(), out.end(), [&](const json& s) { return s["board"] == board; });
+        if (it == out.end()) {
+            out.push_back({{"board", board}, {"connect", json::array()}});
+            it = out.end() - 1;
+        }
+        (*it)["connect"].push_back({local_port(p, c.a), local_port(p, c.b)});
+    }
+    return out;
+}
+
+json platform_document(const Platform& p) {
+    json doc = document_at(p.where);
+    if (doc.contains("generate")) return doc;  // no boards to inline, no C004
+    for (std::size_t i = 0; i < p.boards.size(); ++i)
+        if (doc["boards"][i]["board"].is_string()) doc["boards"][i]["board"] = document_at(p.boards[i].board.where);
+    doc["c004"] = crossbar_settings(p);
+    doc["kind"] = "platform";
+    return doc;
+}
+
+json mapping_document(const MappingSpec& m) {
+    json doc = {{"kind", "mapping"}, {"buffering", std::string(to_string(m.buffering))}, {"tasks", json::array()}};
+    for (const auto& e : m.entries) doc["tasks"].push_back({{"task", task_name(e.task)}, {"processor", e.processor}});
+    if (m.queue_slots) doc["queue_slots"] = *m.queue_slots;
+    return doc;
+}
+
+}  // namespace
+
+CandidateFiles candidate_files(const json& experiment_document, const Experiment& e, const VariantSpec& candidate,
+                               std::size_t samples, const std::string& out_dir) {
+    CandidateFiles out{platform_document(candidate.platform), mapping_document(candidate.mapping), experiment_document};
+    json& x = out.experiment;
+    x["description"] = fmt::format("Written by tsim explore: the best candidate found for the {} variant of {}.",
+                                   to_string(candidate.variant), e.name);
+    x["robot"] = path_from(out_dir, e.robot_path);
+    x["trajectory"] = path_from(out_dir, e.trajectory_path);
+    x["hardware"] = json::object();
+    for (const auto& [part, hw] : e.hardware) x["hardware"][part] = path_from(out_dir, hw.path);
+    x["platform"] = candidate_platform_file;
+    x["variants"] = json::array({{{"variant", std::string(to_string(candidate.variant))}, {"mapping", candidate_mapping_file}}});
+    x["samples"] = samples;
+    return out;
+}
+
+}  // namespace tsim::topologies

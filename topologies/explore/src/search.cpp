@@ -1,0 +1,113 @@
+#include "tsim/explore/search.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace tsim::topologies {
+
+namespace {
+
+// splitmix64 (Steele, Lea & Flood 2014): the same numbers on every platform and standard library,
+// which std::uniform_int_distribution does not promise.
+std::uint64_t splitmix64(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+// The heuristic's state: which candidates of the space have run, and their results.
+class LocalSearch {
+public:
+    LocalSearch(const std::vector<Candidate>& space, const SearchLimits& limits) : space_(space), limits_(limits), seed_(limits.seed) {}
+
+    // The next round: at most `room` unevaluated candidates (steps 1 to 3 of search.hpp).
+    std::vector<std::size_t> next_round(std::size_t room) {
+        std::vector<std::size_t> round;
+        const auto add = [&](std::size_t k) {
+            if (round.size() < room && !done(k) && std::find(round.begin(), round.end(), k) == round.end()) round.push_back(k);
+        };
+        if (evaluated_.empty()) {
+            const std::size_t most = space_.back().processors;
+            for (std::size_t k = 0; k < space_.size(); ++k)
+                if (space_[k].processors == most) add(k);
+            return round;
+        }
+        const auto ordered = in_space_order();
+        for (const std::size_t f : pareto_front(ordered, limits_.objective)) {
+            const std::size_t p = ordered[f].candidate.processors;
+            for (std::size_t k = 0; k < space_.size(); ++k)
+                if (space_[k].processors + 1 >= p && space_[k].processors <= p + 1) add(k);
+        }
+        if (!round.empty()) return round;
+        std::vector<std::size_t> left;
+        for (std::size_t k = 0; k < space_.size(); ++k)
+            if (!done(k)) left.push_back(k);
+        if (!left.empty()) add(left[splitmix64(seed_) % left.size()]);
+        return round;
+    }
+
+    void record(std::size_t k, Evaluated e) { evaluated_.emplace_back(k, std::move(e)); }
+    std::size_t count() const { return evaluated_.size(); }
+
+    std::vector<Evaluated> in_space_order() const {
+        auto sorted = evaluated_;
+        std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<Evaluated> out;
+        for (auto& [k, e] : sorted) out.push_back(std::move(e));
+        return out;
+    }
+
+private:
+    bool done(std::size_t k) const {
+        return std::any_of(evaluated_.begin(), evaluated_.end(), [&](const auto& e) { return e.first == k; });
+    }
+    const std::vector<Candidate>& space_;
+    const SearchLimits& limits_;
+    std::uint64_t seed_;
+    std::vector<std::pair<std::size_t, Evaluated>> evaluated_;
+};
+
+std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::vector<Candidate>& space, const SearchLimits& limits) {
+    LocalSearch state(space, limits);
+    while (state.count() < limits.budget) {
+        const auto round = state.next_round(limits.budget - state.count());
+        if (round.empty()) break;
+        std::vector<Candidate> candidates;
+        for (const std::size_t k : round) candidates.push_back(space[k]);
+        auto results = evaluate(setting, candidates);
+        for (std::size_t i = 0; i < round.size(); ++i) state.record(round[i], std::move(results[i]));
+    }
+    return state.in_space_order();
+}
+
+}  // namespace
+
+SearchResult search(const EvaluationSetting& setting, const SearchLimits& limits) {
+    const auto space = design_space(setting.base.variant, setting.robot.joints(), setting.base.platform.processors.size());
+    SearchResult out;
+    out.space = space.size();
+    out.exhaustive = space.size() <= limits.budget;
+    out.evaluated = out.exhaustive ? evaluate(setting, space) : heuristic(setting, space, limits);
+    out.front = pareto_front(out.evaluated, limits.objective);
+    bool any = false;
+    for (const auto& e : out.evaluated)
+        if (e.run && (!any || e.run->bound < out.bound)) {
+            out.bound = e.run->bound;
+            any = true;
+        }
+    return out;
+}
+
+std::string method_sentence(const SearchResult& r, const SearchLimits& limits) {
+    if (r.exhaustive)
+        return fmt::format("exhaustive search: the {} candidates of the design space are within the budget of {} runs, so every one is simulated",
+                           r.space, limits.budget);
+    return fmt::format("heuristic search: the design space of {} candidates exceeds the budget of {} runs, so a seeded local search "
+                       "(seed {}) simulated {} of them: the variant's own layout, then the neighbours of the Pareto front, then "
+                       "seeded picks",
+                       r.space, limits.budget, limits.seed, r.evaluated.size());
+}
+
+}  // namespace tsim::topologies
