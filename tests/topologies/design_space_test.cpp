@@ -27,11 +27,26 @@ Setup default_job() {
 
 }  // namespace
 
-TEST_CASE("the design space folds onto 1 .. the needed processors, each single- and double-buffered", "[explore]") {
-    CHECK(design_space(Variant::prediction, 6, 18).size() == 2 * 12);
-    CHECK(design_space(Variant::prediction, 6, 9).size() == 2 * 9);
-    CHECK(design_space(Variant::modified, 6, 9).size() == 2 * 6);
-    CHECK(design_space(Variant::sequential, 6, 9).size() == 2);
+TEST_CASE("the design space folds onto 1 .. the needed processors from every start, each single- and double-buffered",
+          "[explore]") {
+    // Hand counts: P processors on a platform of M start at 0 .. M - P.
+    CHECK(design_space(Variant::prediction, 6, 18).size() == 2 * (18 + 17 + 16 + 15 + 14 + 13 + 12 + 11 + 10 + 9 + 8 + 7));
+    CHECK(design_space(Variant::prediction, 6, 9).size() == 2 * (9 + 8 + 7 + 6 + 5 + 4 + 3 + 2 + 1));
+    CHECK(design_space(Variant::modified, 6, 9).size() == 2 * (9 + 8 + 7 + 6 + 5 + 4));
+    CHECK(design_space(Variant::sequential, 6, 9).size() == 2 * 9);
+}
+
+TEST_CASE("a candidate laid from a later start puts its first task there and keeps the pipeline's order", "[explore]") {
+    const Setup s = default_job();
+    const VariantSpec& prediction = s.experiment.variants[1];
+    // fast9x2's pipeline order is a.T0 .. a.T8, b.T0 .. b.T8 (the cable a.T8.2 - b.T0.1).
+    const VariantSpec v = candidate_variant(prediction, {12, Buffering::double_, 3}, 6);
+    CHECK(start_processor(prediction.platform, 3) == "a.T3");
+    REQUIRE(v.mapping.entries.size() == 12);
+    CHECK(v.mapping.entries[0].processor == "a.T3");   // F1, slot 0
+    CHECK(v.mapping.entries[6].processor == "a.T4");   // B1, slot 1
+    CHECK(v.mapping.entries[5].processor == "b.T4");   // F6, slot 10: position 13
+    CHECK(v.mapping.entries[11].processor == "b.T5");  // B6, slot 11: position 14
 }
 
 TEST_CASE("explored candidates are deterministic whatever the threads, and the unfolded one is the generated mapping",
@@ -39,8 +54,12 @@ TEST_CASE("explored candidates are deterministic whatever the threads, and the u
     const Setup s = default_job();
     const VariantSpec& prediction = s.experiment.variants[1];
     REQUIRE(prediction.variant == Variant::prediction);
-    const auto one = evaluate_all(s.experiment, prediction, s.robot, s.hardware, 20, Feeding::free_running, 1);
-    const auto two = evaluate_all(s.experiment, prediction, s.robot, s.hardware, 20, Feeding::free_running, 2);
+    // The candidates laid from the host's processor (start 0): 24 of them.
+    std::vector<Candidate> from_host;
+    for (const auto& c : design_space(Variant::prediction, 6, 18))
+        if (c.start == 0) from_host.push_back(c);
+    const auto one = evaluate({s.experiment, prediction, s.robot, s.hardware, 20, Feeding::free_running, 1}, from_host);
+    const auto two = evaluate({s.experiment, prediction, s.robot, s.hardware, 20, Feeding::free_running, 2}, from_host);
     REQUIRE(one.size() == 24);
     REQUIRE(two.size() == one.size());
     std::size_t ran = 0;

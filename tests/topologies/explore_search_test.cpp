@@ -35,10 +35,12 @@ constexpr std::size_t samples = 20;
 
 TEST_CASE("a space within the budget is searched exhaustively", "[explore]") {
     const Setup s;
-    const SearchResult r = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 24, 1});
+    const VariantSpec& modified = s.experiment.variants[2];  // on one Fast9: 2 x (9 + 8 + ... + 4) = 78 candidates
+    REQUIRE(modified.variant == Variant::modified);
+    const SearchResult r = search({s.experiment, modified, s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 78, 1});
     CHECK(r.exhaustive);
-    CHECK(r.space == 24);
-    CHECK(r.evaluated.size() == 24);
+    CHECK(r.space == 78);
+    CHECK(r.evaluated.size() == 78);
 }
 
 TEST_CASE("beyond the budget the search runs exactly the budget, the variant's own layout first, whatever the threads",
@@ -54,9 +56,10 @@ TEST_CASE("beyond the budget the search runs exactly the budget, the variant's o
     for (std::size_t k = 0; k < 7; ++k) {
         CHECK(one.evaluated[k].candidate.processors == two.evaluated[k].candidate.processors);
         CHECK(one.evaluated[k].candidate.buffering == two.evaluated[k].candidate.buffering);
+        CHECK(one.evaluated[k].candidate.start == two.evaluated[k].candidate.start);
         REQUIRE(one.evaluated[k].run.has_value() == two.evaluated[k].run.has_value());
         if (one.evaluated[k].run) CHECK(one.evaluated[k].run->period == two.evaluated[k].run->period);
-        if (one.evaluated[k].candidate.processors == 12) ++own_layout;
+        if (one.evaluated[k].candidate.processors == 12 && one.evaluated[k].candidate.start == 0) ++own_layout;
     }
     CHECK(own_layout == 2);
     CHECK(one.front == two.front);
@@ -79,7 +82,8 @@ TEST_CASE("the best of the search is the smallest objective among the candidates
 TEST_CASE("a candidate written as files runs under the ordinary experiment reader with exactly its period", "[explore]") {
     const Setup s;
     const tsim::test::ScratchDir dir("explore_files");
-    for (const Candidate c : {Candidate{12, Buffering::double_}, Candidate{5, Buffering::double_}, Candidate{8, Buffering::single}}) {
+    for (const Candidate c : {Candidate{12, Buffering::double_, 0}, Candidate{12, Buffering::double_, 4}, Candidate{5, Buffering::double_, 2},
+                              Candidate{8, Buffering::single, 0}}) {
         const VariantSpec v = candidate_variant(s.prediction(), c, s.robot.joints());
         const VariantRun ran = run_variant(s.experiment, v, s.robot, s.hardware, samples, Feeding::free_running);
         const CandidateFiles files = candidate_files(s.document, s.experiment, v, samples, dir.dir.string());

@@ -95,9 +95,10 @@ void write_candidate(const std::string& dir, const CandidateFiles& files) {
     experiment.commit();
 }
 
-Json point_json(const Evaluated& x) {
+Json point_json(const Platform& platform, const Evaluated& x) {
     const VariantRun& r = *x.run;
-    return {{"processors", r.processors}, {"buffering", buffering_name(x.candidate)}, {"period_s", r.period.seconds()},
+    return {{"processors", r.processors}, {"start", start_processor(platform, x.candidate.start)},
+            {"buffering", buffering_name(x.candidate)}, {"period_s", r.period.seconds()},
             {"latency_s", r.latency.seconds()}, {"formula_s", r.formula.seconds()},
             {"ratio", static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count())},
             {"bound_s", r.bound.seconds()}, {"c004_connections", r.c004_connections}};
@@ -114,7 +115,8 @@ struct Report {
 
 std::string report_json(const Report& rep) {
     const SearchResult& r = rep.result;
-    Json best = point_json(r.evaluated[r.front.back()]);
+    const Platform& platform = rep.variant.platform;
+    Json best = point_json(platform, r.evaluated[r.front.back()]);
     best["experiment"] = rep.written.empty() ? Json(nullptr) : Json(rep.written);
     Json out = {{"experiment", rep.experiment.name}, {"variant", to_string(rep.variant.variant)},
                 {"platform", rep.variant.platform.name}, {"feeding", rep.options.feeding},
@@ -122,9 +124,11 @@ std::string report_json(const Report& rep) {
                 {"why", method_sentence(r, rep.limits)}, {"space", r.space}, {"budget", rep.limits.budget},
                 {"seed", rep.limits.seed}, {"best", best}, {"front", Json::array()},
                 {"evaluated", r.evaluated.size()}, {"bound_s", r.bound.seconds()}, {"candidates", Json::array()}};
-    for (const std::size_t k : r.front) out["front"].push_back(point_json(r.evaluated[k]));
+    for (const std::size_t k : r.front) out["front"].push_back(point_json(platform, r.evaluated[k]));
     for (const auto& x : r.evaluated) {
-        Json c = x.run ? point_json(x) : Json{{"processors", x.candidate.processors}, {"buffering", buffering_name(x.candidate)}};
+        Json c = x.run ? point_json(platform, x)
+                       : Json{{"processors", x.candidate.processors}, {"start", start_processor(platform, x.candidate.start)},
+                              {"buffering", buffering_name(x.candidate)}};
         c["deadlock"] = !x.run.has_value();
         out["candidates"].push_back(std::move(c));
     }
@@ -136,24 +140,26 @@ std::string report_table(const Report& rep) {
     std::string out = fmt::format("{}: {} on {}, {}, objective {} (times in microseconds)\n{}\n", rep.experiment.name,
                                   to_string(rep.variant.variant), rep.variant.platform.name, rep.options.feeding,
                                   rep.options.objective, method_sentence(r, rep.limits));
-    out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "buffering", "period", "latency", "formula",
-                       "ratio", "bound", "front");
+    out += fmt::format("{:>5} {:<7} {:<9} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "start", "buffering", "period", "latency",
+                       "formula", "ratio", "bound", "front");
+    const Platform& platform = rep.variant.platform;
     for (std::size_t k = 0; k < r.evaluated.size(); ++k) {
         const Evaluated& x = r.evaluated[k];
+        const std::string start = start_processor(platform, x.candidate.start);
         if (!x.run) {
-            out += fmt::format("{:>5} {:<9} {:>10}\n", x.candidate.processors, buffering_name(x.candidate), "deadlock");
+            out += fmt::format("{:>5} {:<7} {:<9} {:>10}\n", x.candidate.processors, start, buffering_name(x.candidate), "deadlock");
             continue;
         }
         const bool on_front = std::find(r.front.begin(), r.front.end(), k) != r.front.end();
         const double ratio = static_cast<double>(x.run->period.count()) / static_cast<double>(x.run->formula.count());
-        out += fmt::format("{:>5} {:<9} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors, buffering_name(x.candidate),
+        out += fmt::format("{:>5} {:<7} {:<9} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors, start, buffering_name(x.candidate),
                            us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
                            on_front ? "  *" : "");
     }
     const Evaluated& best = r.evaluated[r.front.back()];
-    out += fmt::format("best: {} processors, {}-buffered: period {}, latency {}; lowest bound of the candidates run {} "
+    out += fmt::format("best: {} processors from {}, {}-buffered: period {}, latency {}; lowest bound of the candidates run {} "
                        "(best period / bound {:.3f})\n",
-                       best.run->processors, buffering_name(best.candidate), us(best.run->period), us(best.run->latency),
+                       best.run->processors, start_processor(platform, best.candidate.start), buffering_name(best.candidate), us(best.run->period), us(best.run->latency),
                        us(r.bound), static_cast<double>(best.run->period.count()) / static_cast<double>(r.bound.count()));
     if (!rep.written.empty()) out += fmt::format("written: {} (tsim run {})\n", rep.written, rep.written);
     return out;
@@ -192,7 +198,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
     auto* cmd = app.add_subcommand(
         "explore",
         "Search the design space of one variant on its platform for the best network: the generated placement\n"
-        "folded onto 1 .. the processors it needs, single- and double-buffered, the C004s configured for each.\n"
+        "folded onto 1 .. the processors it needs, laid from every position of the pipeline order (start), single-\n"
+        "and double-buffered, the C004s configured for each.\n"
         "Every candidate searched is simulated. Exhaustive when the space has at most --budget candidates;\n"
         "beyond, a seeded local search (the variant's own layout, then the neighbours of the Pareto front, then\n"
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"

@@ -18,25 +18,39 @@ std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::si
     const std::size_t most = std::min(processors_needed(variant, joints), platform_processors);
     std::vector<Candidate> out;
     for (std::size_t p = 1; p <= most; ++p)
-        for (const Buffering b : {Buffering::single, Buffering::double_}) out.push_back({p, b});
+        for (std::size_t start = 0; start + p <= platform_processors; ++start)
+            for (const Buffering b : {Buffering::single, Buffering::double_}) out.push_back({p, b, start});
     return out;
+}
+
+namespace {
+
+// The generated mappings' pipeline order: from the processor the host is on.
+std::vector<std::size_t> generated_order(const Platform& platform, const LinkGraph& graph) {
+    std::size_t root = 0;
+    for (const auto& c : platform.connections)
+        if (c.kind == ConnectionKind::host) root = c.a.node == platform.host_node() ? c.b.node : c.a.node;
+    return pipeline_order(graph, root);
+}
+
+}  // namespace
+
+std::string start_processor(const Platform& platform, std::size_t start) {
+    return platform.processors.at(generated_order(platform, link_graph(platform)).at(start)).name;
 }
 
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints) {
     VariantSpec v = base;
     const Platform& platform = base.platform;
     const LinkGraph graph = link_graph(platform);
-    std::size_t root = 0;  // the generated mappings' start: the processor the host is on
-    for (const auto& c : platform.connections)
-        if (c.kind == ConnectionKind::host) root = c.a.node == platform.host_node() ? c.b.node : c.a.node;
-    const auto order = pipeline_order(graph, root);
+    const auto order = generated_order(platform, graph);
     const auto slots = generated_slots(base.variant, joints, candidate.processors, true);
     MappingSpec m;
     m.where = base.mapping.where;
     m.buffering = candidate.buffering;
     m.queue_slots = base.mapping.queue_slots;
     for (std::size_t t = 0; t < 2 * joints; ++t)
-        m.entries.push_back({task_at(t, joints), platform.processors[order[(*slots)[t]]].name, m.where});
+        m.entries.push_back({task_at(t, joints), platform.processors[order[candidate.start + (*slots)[t]]].name, m.where});
     v.mapping = m;
     if (platform.crossbars_auto) {
         const Placement placed = place_tasks(m, joints, platform, graph);
@@ -84,12 +98,6 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
     std::vector<Evaluated> out;
     for (auto& r : results) out.push_back(std::move(*r));
     return out;
-}
-
-std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
-                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs) {
-    return evaluate({experiment, base, robot, hardware, samples, feeding, jobs},
-                    design_space(base.variant, robot.joints(), base.platform.processors.size()));
 }
 
 sim::Picoseconds objective_of(const VariantRun& run, Objective objective) {

@@ -31,14 +31,15 @@ public:
         if (evaluated_.empty()) {
             const std::size_t most = space_.back().processors;
             for (std::size_t k = 0; k < space_.size(); ++k)
-                if (space_[k].processors == most) add(k);
+                if (space_[k].processors == most && space_[k].start == 0) add(k);
             return round;
         }
         const auto ordered = in_space_order();
+        const auto near = [](std::size_t a, std::size_t b) { return a + 1 >= b && a <= b + 1; };
         for (const std::size_t f : pareto_front(ordered, limits_.objective)) {
-            const std::size_t p = ordered[f].candidate.processors;
+            const Candidate& c = ordered[f].candidate;
             for (std::size_t k = 0; k < space_.size(); ++k)
-                if (space_[k].processors + 1 >= p && space_[k].processors <= p + 1) add(k);
+                if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start)) add(k);
         }
         if (!round.empty()) return round;
         std::vector<std::size_t> left;

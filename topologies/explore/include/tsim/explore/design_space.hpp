@@ -1,15 +1,19 @@
 #pragma once
 // The design space of `tsim explore` (issue 12, point 3): the candidates of one variant on one
-// platform, each simulated. A candidate is the variant's generated
-// placement folded onto P processors (consecutive tasks share a CPU, as "fold" does: slot s of the
-// `needed` goes to processor s * P / needed along the pipeline order), for P = 1 .. the processors
-// the variant needs (at most the platform's), single- or double-buffered, its C004s configured
-// for that placement when the platform's are "auto" (crossbar_assignment.hpp). The space has at
-// most 2 x 2N candidates; search.hpp decides which of them are run (all, within the budget), none
-// is estimated. Not searched yet: other placements than the folded pipeline, task order and priority on a
-// shared processor, the number of boards.
+// platform, each simulated. A candidate is the variant's generated placement folded onto P
+// processors (consecutive tasks share a CPU, as "fold" does: slot s of the `needed` goes to
+// processor s * P / needed along the pipeline order), for P = 1 .. the processors the variant
+// needs (at most the platform's), laid from position `start` of the pipeline order (0: the
+// host's processor, as the generated mappings; later starts move where the pipeline crosses
+// from board to board, and away from the host), single- or double-buffered, its C004s
+// configured for that placement when the platform's are "auto" (crossbar_assignment.hpp). For a
+// platform of M processors that is 2 x sum over P of (M - P + 1) candidates (300 for the
+// prediction version of a 6-joint arm on two Fast9s); search.hpp decides which are run, none is
+// estimated. Not searched yet: other placements than the folded pipeline, task order and
+// priority on a shared processor, crossbar settings other than the greedy's, the number of boards.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tsim/dynamics/robot.hpp"
@@ -22,9 +26,10 @@ namespace tsim::topologies {
 struct Candidate {
     std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
     Buffering buffering = Buffering::single;
+    std::size_t start = 0;       // the position along the pipeline order of the first slot
 };
 
-// The candidates of `variant` in a fixed order (P ascending, single before double).
+// The candidates of `variant` in a fixed order (P ascending, then start, single before double).
 std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors);
 
 // The variant as the candidate runs it: an explicit mapping of the folded placement on `base`'s
@@ -33,6 +38,8 @@ std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::si
 // them (after the cables, before the host's connection), so that the candidate written as files
 // (candidate_files.hpp) routes exactly as it ran.
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints);
+// The processor at position `start` of `platform`'s pipeline order (where the candidate's first slot is).
+std::string start_processor(const Platform& platform, std::size_t start);
 
 // A candidate's run, or none when it deadlocked (single-buffered messages sharing a link can
 // block each other: such a candidate is infeasible, not an error of the search).
@@ -55,9 +62,6 @@ struct EvaluationSetting {
 // `candidates` simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in
 // the candidates' order, so the same whatever `jobs`. Bad input (InputError) is rethrown.
 std::vector<Evaluated> evaluate(const EvaluationSetting& setting, const std::vector<Candidate>& candidates);
-// Every candidate of the design space, in its order.
-std::vector<Evaluated> evaluate_all(const Experiment& experiment, const VariantSpec& base, const dynamics::Robot& robot,
-                                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, unsigned jobs);
 
 // What the search minimises: the steady-state period or the latency (the run report's).
 enum class Objective { period, latency };

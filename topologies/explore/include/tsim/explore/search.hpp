@@ -6,10 +6,10 @@
 // and the best are exact for the space. Beyond it, a seeded local search (topologies/README.md,
 // "tsim explore"), in rounds whose candidates depend only on the results of earlier rounds (so
 // the result is the same whatever the threads):
-//   1. the candidates of the variant's own layout (P = the processors it needs, single- and then
-//      double-buffered): the search never reports worse than the generated mapping;
-//   2. the unevaluated neighbours (P - 1, P + 1, either buffering) of every point of the current
-//      front, in candidate order: the front moves where it improves;
+//   1. the candidates of the variant's own layout (P = the processors it needs, from the host's
+//      processor, single- and then double-buffered): never worse than the generated mapping;
+//   2. the unevaluated neighbours (P and start each within one of a point's, either buffering) of
+//      every point of the current front, in candidate order: the front moves where it improves;
 //   3. when no front point has an unevaluated neighbour, one unevaluated candidate drawn with
 //      the seed (splitmix64), so a small budget still spreads over the space.
 // It stops when `budget` candidates have run. The seed is used only in step 3.
