@@ -1,0 +1,24 @@
+$ tsim explore configs/experiments/fast9_puma560.json --variant modified --objective latency --budget 3 --format json | python3 -m json.tool --indent 1 | head -n 23
+{
+ "experiment": "fast9_puma560",
+ "variant": "modified",
+ "platform": "fast9x1",
+ "feeding": "free_running",
+ "objective": "latency",
+ "method": "heuristic",
+ "why": "heuristic search: the design space of 78 candidates exceeds the budget of 3 runs, so a seeded local search (seed 1) simulated 3 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks",
+ "space": 78,
+ "budget": 3,
+ "seed": 1,
+ "best": {
+  "processors": 6,
+  "start": "a.T0",
+  "buffering": "single",
+  "period_s": 0.00036064375,
+  "latency_s": 0.00134601375,
+  "formula_s": 0.00028035,
+  "ratio": 1.2864053861244873,
+  "bound_s": 0.00028035,
+  "c004_connections": [],
+  "experiment": null
+ },
