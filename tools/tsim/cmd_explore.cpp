@@ -205,19 +205,20 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
         "Pareto front of processors against the objective (*), and the best; --out DIR writes the best as\n"
         "DIR/platform.json, DIR/mapping.json and DIR/experiment.json, which `tsim run DIR/experiment.json` runs\n"
-        "with exactly the period found.\n"
+        "with exactly the period found. Not searched yet: task order and priority on a shared processor, other\n"
+        "crossbar settings than the greedy's, the number of boards (topologies/README.md, \"Design-space exploration\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();
     cmd->add_option("EXPERIMENT", o->experiment, "experiment file (JSON)")->required();
-    cmd->add_option("--variant", o->variant, "the variant explored (its entry in the experiment gives the platform)");
-    cmd->add_option("--objective", o->objective, "period or latency: what the best minimises");
-    cmd->add_option("--feeding", o->feeding, "host_fed or free_running: how every candidate is fed");
-    cmd->add_option("--budget", o->budget, "at most this many candidates simulated (at least 1)");
-    cmd->add_option("--seed", o->seed, "seed of the heuristic's picks (used only when the space exceeds the budget)");
+    cmd->add_option("--variant", o->variant, "the variant explored (default prediction; its entry in the experiment gives the platform)");
+    cmd->add_option("--objective", o->objective, "period or latency: what the front and the best minimise (default period)");
+    cmd->add_option("--feeding", o->feeding, "host_fed or free_running: how every candidate is fed (default free_running)");
+    cmd->add_option("--budget", o->budget, "at most this many candidates simulated (default 200, at least 1)");
+    cmd->add_option("--seed", o->seed, "seed of the heuristic's picks (default 1; used only when the space exceeds the budget)");
     cmd->add_option("--samples", o->samples, "samples simulated per candidate (default: the experiment's)")->check(CLI::Range(4, 1000000));
     cmd->add_option("--jobs", o->jobs, "threads; the output is the same whatever the number")->check(CLI::Range(1, 256));
-    cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder");
+    cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder (made if missing)");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->callback([&runner, o] { runner = [o] { return explore(*o); }; });
 }
