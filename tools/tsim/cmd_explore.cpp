@@ -3,7 +3,8 @@
 // single- and double-buffered, the C004s configured for each), every candidate it takes
 // simulated, within a budget of runs (exhaustive when the space is within it, a seeded local
 // search beyond: search.hpp); prints the candidates, the Pareto front of processors against the
-// objective and the best, and with --out writes the best as files `tsim run` reproduces.
+// objective and the best, and with --out writes the best as files `tsim run` reproduces. A
+// progress bar goes to stderr when it is a terminal.
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 
 #include "command.hpp"
 #include "output_file.hpp"
+#include "progress_bar.hpp"
 #include "tsim/explore/candidate_files.hpp"
 #include "tsim/explore/search.hpp"
 #include "tsim/formats/config_files.hpp"
@@ -178,7 +180,10 @@ int explore(const ExploreOptions& o) {
     const HardwareSet hardware = load_hardware(e);
     const std::size_t samples = o.samples == 0 ? e.samples : o.samples;
     const SearchLimits limits{objective, o.budget, o.seed};
-    const SearchResult result = search({e, v, robot, hardware, samples, feeding, o.jobs}, limits);
+    ProgressBar bar(::isatty(STDERR_FILENO) != 0);
+    const SearchResult result =
+        search({e, v, robot, hardware, samples, feeding, o.jobs}, limits, [&bar](std::size_t d, std::size_t n) { bar.update(d, n); });
+    bar.finish();
     if (result.front.empty())
         throw SimulatedDeadlock(fmt::format("{}: every candidate of the {} variant that was simulated deadlocked", file, o.variant));
     Report rep{e, v, o, limits, result, ""};

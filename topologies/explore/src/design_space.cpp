@@ -71,7 +71,7 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
     std::vector<std::optional<Evaluated>> results(space.size());
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
-    std::mutex failure_mutex;
+    std::mutex mutex;  // guards failure and the done_one calls
     const auto worker = [&] {
         for (std::size_t k = next++; k < space.size(); k = next++) {
             try {
@@ -84,8 +84,12 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
                 } catch (const SimulatedDeadlock&) {
                     results[k] = Evaluated{space[k], std::nullopt};
                 }
+                if (s.done_one) {
+                    const std::lock_guard lock(mutex);
+                    s.done_one();
+                }
             } catch (...) {
-                const std::lock_guard lock(failure_mutex);
+                const std::lock_guard lock(mutex);
                 if (!failure) failure = std::current_exception();
             }
         }

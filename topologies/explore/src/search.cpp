@@ -85,11 +85,16 @@ std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::ve
 
 }  // namespace
 
-SearchResult search(const EvaluationSetting& setting, const SearchLimits& limits) {
-    const auto space = design_space(setting.base.variant, setting.robot.joints(), setting.base.platform.processors.size());
+SearchResult search(const EvaluationSetting& given, const SearchLimits& limits,
+                    const std::function<void(std::size_t done, std::size_t total)>& progress) {
+    const auto space = design_space(given.base.variant, given.robot.joints(), given.base.platform.processors.size());
     SearchResult out;
     out.space = space.size();
     out.exhaustive = space.size() <= limits.budget;
+    const std::size_t total = std::min(space.size(), limits.budget);
+    std::size_t done = 0;
+    EvaluationSetting setting = given;
+    if (progress) setting.done_one = [&] { progress(++done, total); };
     out.evaluated = out.exhaustive ? evaluate(setting, space) : heuristic(setting, space, limits);
     out.front = pareto_front(out.evaluated, limits.objective);
     bool any = false;

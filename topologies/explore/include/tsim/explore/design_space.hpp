@@ -12,6 +12,7 @@
 // estimated. Not searched yet: other placements than the folded pipeline, task order and
 // priority on a shared processor, crossbar settings other than the greedy's, the number of boards.
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ struct EvaluationSetting {
     std::size_t samples = 0;
     Feeding feeding = Feeding::free_running;
     unsigned jobs = 1;
+    // Called once per candidate simulated, one call at a time (for a progress bar); may be empty.
+    std::function<void()> done_one = {};
 };
 
 // `candidates` simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in

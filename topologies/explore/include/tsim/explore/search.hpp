@@ -15,6 +15,7 @@
 // It stops when `budget` candidates have run. The seed is used only in step 3.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,10 @@ struct SearchResult {
     sim::Picoseconds bound;
 };
 
-SearchResult search(const EvaluationSetting& setting, const SearchLimits& limits);
+// `progress`, if given, is called after each candidate simulated with how many have been and
+// how many will be (the space, or the budget when smaller).
+SearchResult search(const EvaluationSetting& setting, const SearchLimits& limits,
+                    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 // One sentence: the method and why ("exhaustive: the 24 candidates are within the budget of 200").
 std::string method_sentence(const SearchResult& result, const SearchLimits& limits);
