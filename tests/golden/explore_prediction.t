@@ -1,27 +1,14 @@
-$ tsim explore configs/experiments/fast9_puma560.json --variant prediction --jobs 2
-fast9_puma560: prediction on fast9x2, free_running, 24 candidates, exhaustive search (times in microseconds)
-procs buffering     period    latency      bound  front
-    1 single       2743.00   10330.25    2439.90  *
-    1 double       2743.00   10330.25    2439.90
-    2 single       1381.28    4970.94    1219.95  *
-    2 double       1387.63    5102.34    1219.95
-    3 single        960.54    3563.27     813.30
-    3 double        925.27    3845.64     813.30  *
-    4 single        755.40    2470.01     640.90
-    4 double        734.55    2875.63     640.90  *
-    5 single      deadlock
-    5 double        734.74    3448.13     640.90
-    6 single        508.66    1516.77     406.65
-    6 double        504.83    1721.07     406.65  *
-    7 single        518.87    1850.28     406.65
-    7 double        528.49    1885.33     406.65
-    8 single        491.76    1693.38     406.65
-    8 double        486.82    1669.32     406.65  *
-    9 single        504.37    1773.64     406.65
-    9 double        487.71    1900.25     406.65
-   10 single        506.82    1823.11     406.65
-   10 double        473.56    1838.57     406.65  *
-   11 single        449.75    1665.77     406.65  *
-   11 double        451.43    1864.37     406.65
-   12 single        445.39    1548.01     312.20
-   12 double        334.83    1389.11     234.25  *
+$ tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running --budget 200 --jobs 2 --seed 1 | awk 'NR <= 3 || /[*]$/ || /^best/'
+fast9_puma560: prediction on fast9x2, free_running, objective period (times in microseconds)
+heuristic search: the design space of 300 candidates exceeds the budget of 200 runs, so a seeded local search (seed 1) simulated 200 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks
+procs start   buffering     period    latency    formula  ratio      bound  front
+    1 a.T0    single       1404.20    5180.97     169.40  8.289    1112.20  *
+    2 a.T0    single        750.40    3336.23     241.60  3.106     588.45  *
+    3 a.T0    single        635.59    2635.93     226.65  2.804     495.00  *
+    4 a.T0    single        506.71    2241.48     247.70  2.046     394.75  *
+    5 a.T0    double        440.57    1961.28     164.40  2.680     330.60  *
+    6 a.T0    double        363.24    1498.24     164.40  2.209     280.35  *
+    8 a.T0    single        343.76    1196.37     265.27  1.296     278.80  *
+   10 a.T6    single        293.97    1039.06     287.08  1.024     242.35  *
+   11 a.T1    double        222.41     874.82     189.66  1.173     164.40  *
+best: 11 processors from a.T1, double-buffered: period 222.41, latency 874.82; lowest bound of the candidates run 164.40 (best period / bound 1.353)
