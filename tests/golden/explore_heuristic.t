@@ -2,12 +2,12 @@ $ tsim explore configs/experiments/fast9_puma560.json --variant prediction --bud
 fast9_puma560: prediction on fast9x2, free_running, objective period (times in microseconds)
 heuristic search: the design space of 300 candidates exceeds the budget of 8 runs, so a seeded local search (seed 1) simulated 8 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks
 procs start   buffering     period    latency    formula  ratio      bound  front
-   11 a.T0    single        357.81    1396.03     322.31  1.110     242.35
-   11 a.T0    double        229.67     939.99     200.84  1.144     164.40
-   11 a.T1    single        358.93    1427.76     341.83  1.050     242.35
-   11 a.T1    double        222.41     874.82     189.66  1.173     164.40  *
-   12 a.T0    single        358.93    1404.09     341.83  1.050     242.35
-   12 a.T0    double        222.54    1041.24     192.04  1.159     164.40
-   12 a.T1    single        346.69    1295.94     329.41  1.052     242.35
-   12 a.T1    double        238.15    1119.45     182.78  1.303     164.40
-best: 11 processors from a.T1, double-buffered: period 222.41, latency 874.82; lowest bound of the candidates run 164.40 (best period / bound 1.353)
+   11 a.T0    single        449.75    1665.77     414.21  1.086     406.65  *
+   11 a.T0    double        451.43    1864.37     234.25  1.927     406.65
+   11 a.T1    single        449.75    1656.86     414.21  1.086     406.65
+   11 a.T1    double        451.43    1860.67     234.25  1.927     406.65
+   12 a.T0    single        445.39    1548.01     414.21  1.075     312.20
+   12 a.T0    double        334.83    1389.11     234.25  1.429     234.25  *
+   12 a.T1    single        437.73    1548.42     420.38  1.041     312.20
+   12 a.T1    double        338.06    1383.78     234.25  1.443     234.25
+best: 12 processors from a.T0, double-buffered: period 334.83, latency 1389.11; lowest bound of the candidates run 234.25 (best period / bound 1.429)
