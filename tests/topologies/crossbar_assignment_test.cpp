@@ -1,7 +1,7 @@
 // The C004 connections made for a generated mapping on a platform with "c004": "auto": the
 // crossbars' and links' limits hold for every shipped platform and variant (invariants), the
-// heaviest messages get the direct links on cases derived by hand, and on the default job the
-// configured crossbars make the prediction version no slower and reach the target.
+
+
 #include <set>
 
 #include <catch2/catch.hpp>

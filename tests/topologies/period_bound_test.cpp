@@ -41,6 +41,9 @@ TEST_CASE("the lower bound is never above the simulated period", "[bound][runner
 // processors each hold F_i and B_i, so the bound is at least max_i t(F_i) + t(B_i), its formula.
 // The single-buffered prediction version's F_i waits for its 132-byte F_i -> F_{i+1} to cross a
 // link, so its bound is above max_i t(F_i) (and at most the formula, which has the real transfer).
+// The first two are consistency checks (the bound and the formula are computed from the same
+// component times by different code); the independent check is the test above, the bound never
+// above a simulated period.
 TEST_CASE("the lower bound is the compute where nothing crosses a link, above it where a transfer must", "[bound][runner]") {
     const auto runs = run_experiment(shipped("fast9_puma560", 20), 20, Feeding::free_running).runs;
     REQUIRE(runs.size() == 3);

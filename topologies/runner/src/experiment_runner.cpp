@@ -67,10 +67,9 @@ public:
         network_ = std::make_unique<sim::Network>(kernel_, network_spec(v.platform, hw));
         measurement_ = std::make_unique<Measurement>(kernel_, *network_, joints_, samples_, window_first(samples_, startup_),
                                                      window_last(samples_));
-        const std::size_t scalar_bytes = e.precision == Precision::single ? 4 : 8;
         transport_ = std::make_unique<Transport<S>>(
             kernel_, *network_,
-            typename Transport<S>::Setup{v, feeding, placement_, joints_, samples_, startup_, scalar_bytes,
+            typename Transport<S>::Setup{v, feeding, placement_, joints_, samples_, startup_, scalar_bytes(e.precision),
                                          static_cast<std::size_t>(hw.cpu.word_bytes)},
             *measurement_);
     }
@@ -356,7 +355,7 @@ VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant,
     if (variant.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(program.platform);
     const Placement placement = place_tasks(program.mapping, robot.joints(), program.platform, link_graph(program.platform));
     r.bound = period_bound(program.platform, placement, program.mapping.buffering, r.components, hardware,
-                           experiment.precision == Precision::single ? 4 : 8);
+                           scalar_bytes(experiment.precision));
     return r;
 }
 

@@ -28,14 +28,11 @@ public:
         Key key;
         Action action;
         Picoseconds at() const noexcept { return Picoseconds{static_cast<std::int64_t>(key >> 64)}; }
-        std::uint64_t sequence() const noexcept { return static_cast<std::uint64_t>(key); }
     };
 
     bool empty() const noexcept { return heap_.empty(); }
     std::size_t size() const noexcept { return heap_.size(); }
     const Event& top() const noexcept { return heap_.front(); }
-    // Drops every event (keeps the storage).
-    void clear() noexcept { heap_.clear(); }
 
     void push(Picoseconds at, Action action) {
         const Event e{(static_cast<Key>(static_cast<std::uint64_t>(at.count())) << 64) | next_sequence_++, action};

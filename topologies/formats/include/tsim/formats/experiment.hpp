@@ -26,6 +26,10 @@ namespace tsim::topologies {
 
 enum class Precision { single, double_ };
 std::string_view to_string(Precision precision);
+// The bytes of one scalar a message carries: the T805 FPU's IEEE 754 single (32-bit) and double
+// (64-bit) formats (IMS T805 datasheet, "Floating point unit"), as the messages' sizes of the
+// paper's Table 2 times the scalar's size.
+constexpr std::size_t scalar_bytes(Precision precision) { return precision == Precision::single ? sizeof(float) : sizeof(double); }
 
 // Which task code runs (topologies/README.md, "The implementation"): the paper's one general
 // routine on every processor, in which every operation of the general link executes, or code
