@@ -63,9 +63,8 @@ Objective parse_objective(const std::string& name) {
     throw InputError("--objective", name, "expected period or latency");
 }
 
-Feeding parse_feeding(const std::string& name) {
-    if (name == "host_fed") return Feeding::host_fed;
-    if (name == "free_running") return Feeding::free_running;
+Feeding feeding_option(const std::string& name) {
+    if (const auto f = parse_feeding(name)) return *f;
     throw InputError("--feeding", name, "expected host_fed or free_running");
 }
 
@@ -169,7 +168,7 @@ std::string report_table(const Report& rep) {
 
 int explore(const ExploreOptions& o) {
     const Objective objective = parse_objective(o.objective);
-    const Feeding feeding = parse_feeding(o.feeding);
+    const Feeding feeding = feeding_option(o.feeding);
     if (o.budget == 0) throw InputError("--budget", "0", "must be at least 1 (the candidates simulated)");
     if (!o.out.empty()) check_out_dir(o.out);
     const std::string file = locate("", o.experiment);

@@ -70,8 +70,10 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
     const std::size_t joints = s.robot.joints();
     std::vector<std::optional<Evaluated>> results(space.size());
     std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex mutex;  // guards failure and the done_one calls
+    // One slot per candidate, so that of several failures the first candidate's is rethrown,
+    // whatever thread met it first (the message and exit code do not depend on --jobs).
+    std::vector<std::exception_ptr> failures(space.size());
+    std::mutex mutex;  // guards the done_one calls
     const auto worker = [&] {
         for (std::size_t k = next++; k < space.size(); k = next++) {
             try {
@@ -89,8 +91,7 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
                     s.done_one();
                 }
             } catch (...) {
-                const std::lock_guard lock(mutex);
-                if (!failure) failure = std::current_exception();
+                failures[k] = std::current_exception();
             }
         }
     };
@@ -98,7 +99,8 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
     for (unsigned j = 1; j < std::max(1u, s.jobs); ++j) threads.emplace_back(worker);
     worker();
     for (auto& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
+    for (const auto& failure : failures)
+        if (failure) std::rethrow_exception(failure);
     std::vector<Evaluated> out;
     for (auto& r : results) out.push_back(std::move(*r));
     return out;

@@ -291,7 +291,7 @@ SweepRun Sweep::run(std::size_t index) const {
     };
     for (std::size_t p = 0; p < parameters.size(); ++p) {
         if (parameters[p].name == "feeding")
-            r.feeding = parameters[p].values[r.value_of[p]] == "free_running" ? Feeding::free_running : Feeding::host_fed;
+            r.feeding = parse_feeding(parameters[p].values[r.value_of[p]].get<std::string>()).value();  // a choice the reader checked
         else if (parameters[p].name != "buffering")
             apply(p);
     }
