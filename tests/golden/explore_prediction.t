@@ -2,15 +2,14 @@ $ tsim explore configs/experiments/fast9_puma560.json --variant prediction --fee
 fast9_puma560: prediction on fast9x2, free_running, objective period (times in microseconds)
 heuristic search: the design space of 300 candidates exceeds the budget of 200 runs, so a seeded local search (seed 1) simulated 200 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks
 procs start   buffering     period    latency    formula  ratio      bound  front
-    1 a.T0    single       2743.00   10330.25     239.25 11.465    2439.90  *
-    2 a.T0    single       1381.28    4970.94     311.25  4.438    1219.95  *
-    3 a.T0    double        925.27    3845.64     234.25  3.950     813.30  *
-    4 a.T0    double        734.55    2875.63     234.25  3.136     640.90  *
-    6 a.T0    double        504.83    1721.07     234.25  2.155     406.65  *
-    7 a.T5    double        504.75    1822.62     234.25  2.155     406.65  *
-    8 a.T7    single        486.73    1613.53     334.83  1.454     406.65  *
-    9 a.T8    double        480.53    1891.99     234.25  2.051     406.65  *
-   10 a.T0    double        473.56    1838.57     234.25  2.022     406.65  *
-   11 a.T0    single        449.75    1665.77     414.21  1.086     406.65  *
-   12 a.T0    double        334.83    1389.11     234.25  1.429     234.25  *
-best: 12 processors from a.T0, double-buffered: period 334.83, latency 1389.11; lowest bound of the candidates run 234.25 (best period / bound 1.429)
+    1 a.T0    single       2478.40    9335.70     214.90 11.533    2175.30  *
+    2 a.T0    single       1206.16    4542.65     287.30  4.198    1087.65  *
+    3 a.T0    single        829.58    3250.63     287.30  2.888     725.10  *
+    4 a.T0    double        666.10    2459.03     209.90  3.173     572.45  *
+    6 a.T0    double        465.82    1638.40     209.90  2.219     362.55  *
+    7 a.T5    double        444.59    1576.75     209.90  2.118     362.55  *
+    8 a.T0    double        442.85    1535.90     209.90  2.110     362.55  *
+    9 a.T0    double        424.94    1741.60     209.90  2.024     362.55  *
+   11 a.T5    single        404.67    1347.27     389.86  1.038     362.55  *
+   12 a.T0    double        309.03    1304.28     209.90  1.472     209.90  *
+best: 12 processors from a.T0, double-buffered: period 309.03, latency 1304.28; lowest bound of the candidates run 209.90 (best period / bound 1.472)

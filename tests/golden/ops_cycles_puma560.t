@@ -1,6 +1,4 @@
 $ tsim ops --robot configs/robots/puma560.json --cycles | tail -n 27
-R_i                         881        0      284      773      798      797      428
-Rdot_i                     1136      216      530      998     1048     1048      693
 Rddot_i                    1653      490      955     1519     1568     1569     1207
 p_i                         376        0      150      351      153        0        0
 dp_i                        226        0      150      226        0        0        0
@@ -10,8 +8,9 @@ call, loop                   22       22       22       22       22       22    
 [FPU loads and stores]     1152      192      586     1067      964      891      610
 [integer]                  1180      172      542     1045      927      837      553
 [control]                    22       22       22       22       22       22       22
-total cycles               6682     1918     3792     6138     5587     5280     3905
-total us                  334.1     95.9    189.6    306.9    279.4    264.0    195.2
+[overlapped with FPU]      -530      -62     -222     -491     -447     -399     -244
+total cycles               6152     1856     3570     5647     5140     4881     3661
+total us                  307.6     92.8    178.5    282.4    257.0    244.1    183.1
 
 B_i                     general   link 1   link 2   link 3   link 4   link 5   link 6
 b                            23        0        0        0        0        0        0
@@ -24,5 +23,6 @@ call, loop                   22       22       22       22       22       22    
 [FPU loads and stores]      858      299      741      751      455      282      183
 [integer]                   976      339      856      871      507      326      201
 [control]                    22       22       22       22       22       22       22
-total cycles               4640     1602     4013     4068     2358     1458      904
-total us                  232.0     80.1    200.7    203.4    117.9     72.9     45.2
+[overlapped with FPU]      -430     -142     -381     -386     -221     -143      -79
+total cycles               4210     1460     3632     3682     2137     1315      825
+total us                  210.5     73.0    181.6    184.1    106.8     65.8     41.2

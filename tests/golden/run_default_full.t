@@ -3,28 +3,28 @@ fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2751.50    2439.90  1.128    6647.99    5030.73     3/2   10723.28     1.00   1.00  fast9x1
-prediction           12     855.25     415.16  2.060    1488.21    3842.36     4/2    5661.85     3.22   0.27  fast9x2
-modified              6     825.81     406.65  2.031    1614.15    3714.79       -          -     3.33   0.56  fast9x1
+sequential            1    2486.90    2175.30  1.143    6007.86    4560.68     3/2    9702.88     1.00   1.00  fast9x1
+prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.98   0.25  fast9x2
+modified              6     805.71     362.55  2.222    1494.93    3440.35     9/2    9114.69     3.09   0.51  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2656.40    2439.90  1.089    8177.82    5150.90     1/2    5150.90     1.00   1.00  fast9x1
-prediction           12     445.39     414.21  1.075    1548.01    3467.11     7/1    5455.96     5.96   0.50  fast9x2
-modified              6     490.96     406.65  1.207    1741.17    3194.53       -          -     5.41   0.90  fast9x1
+sequential            1    2391.80    2175.30  1.100    7361.30    4641.45     1/2    4641.45     1.00   1.00  fast9x1
+prediction           12     421.04     389.86  1.080    1456.03    3202.51     7/1    5049.86     5.68   0.47  fast9x2
+modified              6     442.66     362.55  1.221    1511.92    2929.93       -          -     5.40   0.90  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 95.10 prediction 409.85 modified 334.86
+host I/O (host-fed period - free-running period): sequential 95.10 prediction 413.14 modified 363.06
 C004 connections made for prediction: a.T0.3-a.T2.0 a.T2.3-a.T4.0 a.T4.3-a.T6.0 a.T6.3-a.T8.0 a.T1.0-a.T3.0 a.T3.3-a.T5.0 a.T5.3-a.T7.0 b.T0.3-b.T2.0
 
 sequential, host_fed (steady window: samples [10, 16); formula sum over i of t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B   host->F   B->host
-    1    234.25    172.40      4.25      3.35      2.55      2.15    106.29     51.44
-    2    234.25    172.40      4.25      3.35      2.55      2.15    207.17     51.44
-    3    234.25    172.40      4.25      3.35      2.55      3.85    308.05     51.44
-    4    234.25    172.40      4.25      3.35      2.55      2.15    408.93     51.44
-    5    234.25    172.40      4.25      3.35      2.55      3.85    509.81     51.44
-    6    234.25    172.40         -      3.35         -         -    609.74     51.44
-  period 2751.50 against a lower bound of 2439.90 for this placement and buffering
+    1    209.90    152.65      4.25      3.35      2.55      2.15    106.29     51.44
+    2    209.90    152.65      4.25      3.35      2.55      2.15    207.17     51.44
+    3    209.90    152.65      4.25      3.35      2.55      3.85    308.05     51.44
+    4    209.90    152.65      4.25      3.35      2.55      2.15    408.93     51.44
+    5    209.90    152.65      4.25      3.35      2.55      3.85    509.81     51.44
+    6    209.90    152.65         -      3.35         -         -    609.74     51.44
+  period 2486.90 against a lower bound of 2175.30 for this placement and buffering
   period - formula = 311.60 on a.T0: CPU sharing 0.00 + channel instructions 152.45 + forwarding 66.90 + I/O 12.00 + scheduling 80.25 + waiting 0.00
   CPU utilisation: a.T0 100%
   link utilisation: a.T0.0 out 1% host out 2%
@@ -32,13 +32,13 @@ sequential, host_fed (steady window: samples [10, 16); formula sum over i of t(F
 
 sequential, free_running (steady window: samples [10, 16); formula sum over i of t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B    src->F   B->sink
-    1    234.25    172.40      4.25      3.35      2.55      2.15      1.25      4.80
-    2    234.25    172.40      4.25      3.35      2.55      2.15      1.25     12.30
-    3    234.25    172.40      4.25      3.35      2.55      2.15      1.25     12.30
-    4    234.25    172.40      4.25      3.35      2.55      2.15      1.25     12.30
-    5    234.25    172.40      4.25      3.35      2.55      2.15      1.25     11.55
-    6    234.25    172.40         -      3.35         -         -      1.25    176.90
-  period 2656.40 against a lower bound of 2439.90 for this placement and buffering
+    1    209.90    152.65      4.25      3.35      2.55      2.15      1.25      4.80
+    2    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
+    3    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
+    4    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
+    5    209.90    152.65      4.25      3.35      2.55      2.15      1.25     11.55
+    6    209.90    152.65         -      3.35         -         -      1.25    157.15
+  period 2391.80 against a lower bound of 2175.30 for this placement and buffering
   period - formula = 216.50 on a.T0: CPU sharing 0.00 + channel instructions 152.75 + forwarding 0.00 + I/O 12.00 + scheduling 51.75 + waiting 0.00
   CPU utilisation: a.T0 100%
   link utilisation:
@@ -46,56 +46,56 @@ sequential, free_running (steady window: samples [10, 16); formula sum over i of
 
 prediction, host_fed (steady window: samples [10, 18); formula t(F_i)+t(F_i->F_i+1) at i = 5)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B   host->F   B->host
-    1    234.25    172.40    119.32     56.68     49.87     29.32    107.19     62.46
-    2    234.25    172.40    119.61     56.68     49.87     29.32    227.69     74.83
-    3    234.25    172.40    119.52     56.68     49.87     29.32    346.88     87.20
-    4    234.25    172.40    117.92     56.68     97.91     43.00    471.23     99.57
-    5    234.25    172.40    180.91    153.29      2.55     29.32    591.25    111.94
-    6    234.25    172.40         -     56.68         -         -    719.02    235.50
-  period 855.25 against a lower bound of 312.20 for this placement and buffering
-  period - formula = 440.08 on a.T8: CPU sharing 0.00 + channel instructions 13.30 + forwarding 68.45 + I/O 2.25 + scheduling 36.75 + waiting 319.33
-  CPU utilisation: a.T0 51% a.T1 24% a.T2 49% a.T3 24% a.T4 45% a.T5 24% a.T6 41% a.T7 26% a.T8 42% b.T0 32% b.T1 31% b.T2 24%
-  link utilisation: a.T0.0 out 4% a.T0.2 out 5% a.T0.3 out 12% a.T1.0 out 1% a.T1.1 out 1% a.T1.2 out 1% a.T2.0 out 4% a.T2.1 out 3% a.T2.2 out 5% a.T2.3 out 11% a.T3.0 out 3% a.T3.1 out 1% a.T3.2 out 1% a.T3.3 out 1% a.T4.0 out 4% a.T4.1 out 3% a.T4.2 out 5% a.T4.3 out 10% a.T5.0 out 3% a.T5.1 out 1% a.T5.2 out 1% a.T5.3 out 1% a.T6.0 out 3% a.T6.1 out 3% a.T6.2 out 5% a.T6.3 out 9% a.T7.0 out 3% a.T7.1 out 1% a.T7.2 out 1% a.T8.0 out 3% a.T8.1 out 7% a.T8.2 out 15% b.T0.1 out 7% b.T0.2 out 9% b.T0.3 out 1% b.T1.1 out 4% b.T1.2 out 5% b.T2.0 out 4% b.T2.1 out 1% host out 6%
+    1    209.90    152.65    121.02     56.68     49.87     29.32    106.84     74.27
+    2    209.90    152.65    123.09     56.68     49.87     29.32    227.69     74.83
+    3    209.90    152.65    119.57     56.68     49.87     29.32    347.01     87.20
+    4    209.90    152.65    117.92     56.68     97.91     43.00    466.86     99.57
+    5    209.90    152.65    180.91    153.29      2.55     29.32    595.13    111.94
+    6    209.90    152.65         -     56.68         -         -    718.25    235.76
+  period 834.18 against a lower bound of 287.85 for this placement and buffering
+  period - formula = 443.37 on a.T8: CPU sharing 0.00 + channel instructions 13.30 + forwarding 68.45 + I/O 2.25 + scheduling 36.75 + waiting 322.62
+  CPU utilisation: a.T0 49% a.T1 22% a.T2 47% a.T3 22% a.T4 43% a.T5 22% a.T6 39% a.T7 24% a.T8 40% b.T0 30% b.T1 29% b.T2 22%
+  link utilisation: a.T0.0 out 4% a.T0.2 out 6% a.T0.3 out 13% a.T1.0 out 1% a.T1.1 out 1% a.T1.2 out 1% a.T2.0 out 5% a.T2.1 out 3% a.T2.2 out 6% a.T2.3 out 12% a.T3.0 out 4% a.T3.1 out 1% a.T3.2 out 1% a.T3.3 out 1% a.T4.0 out 4% a.T4.1 out 3% a.T4.2 out 6% a.T4.3 out 11% a.T5.0 out 4% a.T5.1 out 1% a.T5.2 out 1% a.T5.3 out 1% a.T6.0 out 3% a.T6.1 out 3% a.T6.2 out 6% a.T6.3 out 10% a.T7.0 out 4% a.T7.1 out 1% a.T7.2 out 1% a.T8.0 out 3% a.T8.1 out 7% a.T8.2 out 15% b.T0.1 out 7% b.T0.2 out 9% b.T0.3 out 1% b.T1.1 out 4% b.T1.2 out 5% b.T2.0 out 4% b.T2.1 out 1% host out 6%
   tau (last sample): -10.5412 22.9057 0.195619 -0.0195667 -0.00723804 -0.00203354
 
 prediction, free_running (steady window: samples [10, 16); formula t(F_i)+t(F_i->F_i+1) at i = 5)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B    src->F   B->sink
-    1    234.25    172.40    100.58     56.28     49.87     29.32      1.25      1.80
-    2    234.25    172.40    100.87     56.28     49.87     29.32      1.25      1.80
-    3    234.25    172.40    101.07     56.28     49.87     29.32      1.25      1.80
-    4    234.25    172.40    100.58     56.28     98.36     43.00      1.25      1.80
-    5    234.25    172.40    179.96    151.54     49.38     29.32      1.25      1.80
-    6    234.25    172.40         -     56.68         -         -      1.25      1.80
-  period 445.39 against a lower bound of 312.20 for this placement and buffering
+    1    209.90    152.65    100.58     56.28     49.87     29.32      1.25      1.80
+    2    209.90    152.65    100.87     56.28     49.87     29.32      1.25      1.80
+    3    209.90    152.65    101.07     56.28     49.87     29.32      1.25      1.80
+    4    209.90    152.65    100.58     56.28     98.36     43.00      1.25      1.80
+    5    209.90    152.65    179.96    151.54     49.38     29.32      1.25      1.80
+    6    209.90    152.65         -     56.68         -         -      1.25      1.80
+  period 421.04 against a lower bound of 287.85 for this placement and buffering
   period - formula = 31.18 on a.T8: CPU sharing 0.00 + channel instructions 13.55 + forwarding 32.95 + I/O 1.17 + scheduling 20.00 + waiting -36.48
-  CPU utilisation: a.T0 60% a.T1 44% a.T2 62% a.T3 45% a.T4 58% a.T5 45% a.T6 58% a.T7 48% a.T8 68% b.T0 51% b.T1 59% b.T2 42%
-  link utilisation: a.T0.2 out 9% a.T0.3 out 12% a.T1.0 out 1% a.T1.1 out 2% a.T1.2 out 1% a.T2.0 out 2% a.T2.1 out 5% a.T2.2 out 9% a.T2.3 out 12% a.T3.0 out 6% a.T3.1 out 2% a.T3.2 out 1% a.T3.3 out 1% a.T4.0 out 2% a.T4.1 out 5% a.T4.2 out 9% a.T4.3 out 12% a.T5.0 out 6% a.T5.1 out 2% a.T5.2 out 1% a.T5.3 out 1% a.T6.0 out 2% a.T6.1 out 5% a.T6.2 out 9% a.T6.3 out 12% a.T7.0 out 6% a.T7.1 out 2% a.T7.2 out 2% a.T8.0 out 2% a.T8.1 out 11% a.T8.2 out 23% b.T0.1 out 10% b.T0.2 out 14% b.T0.3 out 1% b.T1.1 out 7% b.T1.2 out 9% b.T2.0 out 6% b.T2.1 out 2%
+  CPU utilisation: a.T0 58% a.T1 42% a.T2 59% a.T3 43% a.T4 55% a.T5 43% a.T6 55% a.T7 46% a.T8 66% b.T0 50% b.T1 56% b.T2 40%
+  link utilisation: a.T0.2 out 10% a.T0.3 out 13% a.T1.0 out 1% a.T1.1 out 2% a.T1.2 out 1% a.T2.0 out 2% a.T2.1 out 5% a.T2.2 out 10% a.T2.3 out 13% a.T3.0 out 6% a.T3.1 out 2% a.T3.2 out 1% a.T3.3 out 1% a.T4.0 out 2% a.T4.1 out 5% a.T4.2 out 10% a.T4.3 out 13% a.T5.0 out 6% a.T5.1 out 2% a.T5.2 out 1% a.T5.3 out 1% a.T6.0 out 2% a.T6.1 out 5% a.T6.2 out 10% a.T6.3 out 13% a.T7.0 out 6% a.T7.1 out 2% a.T7.2 out 2% a.T8.0 out 2% a.T8.1 out 12% a.T8.2 out 25% b.T0.1 out 11% b.T0.2 out 14% b.T0.3 out 1% b.T1.1 out 7% b.T1.2 out 10% b.T2.0 out 6% b.T2.1 out 2%
   tau (last sample): -10.5412 22.9057 0.195619 -0.0195667 -0.00723804 -0.00203354
 
 modified, host_fed (steady window: samples [10, 18); formula t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B   host->F   B->host
-    1    234.25    172.40     94.61      4.10     51.19     45.42    107.06     51.44
-    2    234.25    172.40     97.12      9.70     51.19     43.95    224.90     62.46
-    3    234.25    172.40     93.53     13.85     51.17     43.95    341.18     73.48
-    4    234.25    172.40     93.53      3.35     51.39     43.20    458.24     84.50
-    5    234.25    172.40     93.53     10.45     51.17     44.15    582.02    137.92
-    6    234.25    172.40         -      9.70         -         -    691.24    107.17
-  period 825.81 against a lower bound of 406.65 for this placement and buffering
-  period - formula = 419.16 on a.T0: CPU sharing 0.00 + channel instructions 16.48 + forwarding 146.78 + I/O 2.25 + scheduling 62.91 + waiting 190.76
-  CPU utilisation: a.T0 76% a.T1 79% a.T2 74% a.T3 70% a.T4 67% a.T5 58%
-  link utilisation: a.T0.0 out 4% a.T0.2 out 14% a.T1.1 out 12% a.T1.2 out 13% a.T2.1 out 11% a.T2.2 out 12% a.T3.1 out 10% a.T3.2 out 11% a.T4.1 out 10% a.T4.2 out 10% a.T5.1 out 9% host out 6%
+    1    209.90    152.65     95.23      4.85     51.39     58.09    106.84     51.44
+    2    209.90    152.65     97.60     10.45     51.39     44.15    224.56     62.46
+    3    209.90    152.65     93.55      3.35     51.37     43.95    342.81     73.48
+    4    209.90    152.65     98.36     12.15     51.17     43.95    465.70     84.50
+    5    209.90    152.65     93.53      9.70     51.17     44.15    592.10    139.42
+    6    209.90    152.65         -      9.70         -         -    699.14    107.17
+  period 805.71 against a lower bound of 362.55 for this placement and buffering
+  period - formula = 443.16 on a.T0: CPU sharing 0.00 + channel instructions 15.70 + forwarding 147.55 + I/O 2.25 + scheduling 63.09 + waiting 214.57
+  CPU utilisation: a.T0 73% a.T1 76% a.T2 71% a.T3 67% a.T4 63% a.T5 54%
+  link utilisation: a.T0.0 out 4% a.T0.2 out 15% a.T1.1 out 12% a.T1.2 out 14% a.T2.1 out 11% a.T2.2 out 13% a.T3.1 out 11% a.T3.2 out 11% a.T4.1 out 10% a.T4.2 out 10% a.T5.1 out 9% host out 6%
   tau (last sample): -10.5876 22.7144 0.185944 -0.0198885 -0.00736553 -0.00206368
 
 modified, free_running (steady window: samples [10, 18); formula t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B    src->F   B->sink
-    1    234.25    172.40     77.00      3.35      2.55     43.20      1.25      1.80
-    2    234.25    172.40     77.40      9.70     51.37     43.60      1.25      2.55
-    3    234.25    172.40     77.40      9.70     51.37     43.60      1.25      2.55
-    4    234.25    172.40     78.83      9.70     51.37     45.16      1.25      2.55
-    5    234.25    172.40     89.06      3.35      2.55     42.65      1.25      2.55
-    6    234.25    172.40         -      3.35         -         -      1.25      2.55
-  period 490.96 against a lower bound of 406.65 for this placement and buffering
-  period - formula = 84.31 on a.T0: CPU sharing 0.00 + channel instructions 18.89 + forwarding 13.49 + I/O 2.25 + scheduling 12.66 + waiting 37.03
-  CPU utilisation: a.T0 97% a.T1 99% a.T2 98% a.T3 97% a.T4 97% a.T5 91%
-  link utilisation: a.T0.2 out 13% a.T1.1 out 13% a.T1.2 out 13% a.T2.1 out 13% a.T2.2 out 13% a.T3.1 out 13% a.T3.2 out 13% a.T4.1 out 13% a.T4.2 out 13% a.T5.1 out 13%
+    1    209.90    152.65     77.40      3.35     51.37     43.20      1.25      1.80
+    2    209.90    152.65     77.40      9.70     51.37     42.51      1.25      2.55
+    3    209.90    152.65     77.40      9.70     51.17     43.60      1.25      2.55
+    4    209.90    152.65     77.40      3.35     51.37     43.46      1.25      2.55
+    5    209.90    152.65     83.80      3.35      2.55     42.65      1.25      2.55
+    6    209.90    152.65         -      3.35         -         -      1.25      2.55
+  period 442.66 against a lower bound of 362.55 for this placement and buffering
+  period - formula = 80.11 on a.T0: CPU sharing 0.00 + channel instructions 17.50 + forwarding 13.65 + I/O 2.00 + scheduling 11.81 + waiting 35.14
+  CPU utilisation: a.T0 95% a.T1 100% a.T2 99% a.T3 96% a.T4 94% a.T5 88%
+  link utilisation: a.T0.2 out 15% a.T1.1 out 14% a.T1.2 out 15% a.T2.1 out 14% a.T2.2 out 15% a.T3.1 out 14% a.T3.2 out 15% a.T4.1 out 14% a.T4.2 out 15% a.T5.1 out 14%
   tau (last sample): -10.5876 22.7144 0.185944 -0.0198885 -0.00736553 -0.00206368

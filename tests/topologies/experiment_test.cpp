@@ -72,6 +72,7 @@ TEST_CASE("an experiment reads its variants, platform and mappings", "[experimen
     CHECK(e.trajectory_path == (s.dir / "trajectory.json").string());
     CHECK(e.predictor == tsim::dynamics::Predictor::hold);
     CHECK(e.code.fpu_stack_registers == 3);
+    CHECK(e.code.integer_concurrent_with_fpu);  // the T805 datasheet's concurrent FPU
 }
 
 TEST_CASE("hardware overrides replace existing values and reject unknown ones", "[experiment]") {

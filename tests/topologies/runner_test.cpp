@@ -233,9 +233,10 @@ TEST_CASE("the start-up is a property of the run's beginning: a longer run finds
     // The first samples' events do not depend on how many follow, so the start-up, found from the
     // steady window's repeating pattern, must come out the same for 60 and 80 samples. With the
     // generated code's compute times 60 are enough for every variant of the default job to
-    // settle but one (the modified version fed by the host repeats with a cycle of 12 samples from
-    // sample 14 on): the modified version free running, whose intervals do not repeat within the
-    // settling test's 1% (nor within 160 samples); its start-up is "not found" at both lengths.
+    // settle but one (the modified version fed by the host repeats with a cycle of 2 samples from
+    // sample 9 on): the modified version free running, whose intervals do not repeat within the
+    // settling test's 1% in 60 samples (in 80 it repeats with a cycle of 5 from sample 40, the
+    // first of the second half, where the steady window may begin at the earliest).
     for (const Feeding feeding : feedings) {
         const Runs shorter = run_all(nlohmann::json::object(), 60, feeding);
         const Runs longer = run_all(nlohmann::json::object(), 80, feeding);
@@ -245,9 +246,13 @@ TEST_CASE("the start-up is a property of the run's beginning: a longer run finds
             INFO(to_string(shorter.runs[v].variant) << " " << to_string(feeding));
             const bool settles = !(shorter.runs[v].variant == Variant::modified && feeding == Feeding::free_running);
             CHECK(a.samples_to_settle.has_value() == settles);
-            CHECK(a.samples_to_settle == b.samples_to_settle);
-            CHECK(a.cycle == b.cycle);
-            CHECK(a.settled_at == b.settled_at);
+            // A run that has not settled in 60 samples may settle in the second half of 80 (the
+            // steady window begins there); one that has must find the same start-up in 80.
+            if (settles) {
+                CHECK(a.samples_to_settle == b.samples_to_settle);
+                CHECK(a.cycle == b.cycle);
+                CHECK(a.settled_at == b.settled_at);
+            }
             CHECK(a.first_tau == shorter.runs[v].first_sample);
             if (a.settled_at) CHECK(*a.settled_at >= a.first_tau);
         }

@@ -69,7 +69,7 @@ TEST_CASE("a dot product loads six operands, multiplies three times, adds twice 
     const Counted m2 = x[2] * y[2];
     const Counted d = s1 + m2;
     r.output(d);
-    const TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
+    TaskCode code = tsim::topologies::generate_task_code(r.graph, db, false, code_model());
     // Hand-derived: inputs x0 y0 x1 y1 x2 y2 at words 0, 2, ..., 10 behind the input pointer; the
     // first operand needs no ldnlp; the sum (three registers deep) is evaluated left to right.
     const std::vector<Opcode> expected{
@@ -81,11 +81,38 @@ TEST_CASE("a dot product loads six operands, multiplies three times, adds twice 
     CHECK(opcodes(code) == expected);
     const auto cpu = t805();
     // 7 ldl, 5 ldnlp, 6 fpldnldb, 3 fpmul, 2 fpadd, 1 fpstnldb.
-    const std::int64_t hand = 7 * cpu.load_local + 5 * cpu.load_nonlocal_pointer + 6 * cpu.fp_load.at(db) +
-                              3 * cpu.fp_mul.at(db) + 2 * cpu.fp_add.at(db) + cpu.fp_store.at(db);
-    CHECK(tsim::topologies::time_code(code, cpu).total == hand);
+    const std::int64_t sum = 7 * cpu.load_local + 5 * cpu.load_nonlocal_pointer + 6 * cpu.fp_load.at(db) +
+                             3 * cpu.fp_mul.at(db) + 2 * cpu.fp_add.at(db) + cpu.fp_store.at(db);
     // With the shipped table (T800 FPU timings, ldl 2, ldnlp 1): 14 + 5 + 18 + 54 + 12 + 3.
-    CHECK(hand == 106);
+    CHECK(sum == 106);
+    // The integer unit runs under the FPU's arithmetic: after the first fpmul, "ldl ldnlp" of x1
+    // (3 cycles); after the first fpadd, "ldl ldnlp" of x2 (3); after the last fpadd, the ldl of
+    // the output pointer (2). Each is shorter than the arithmetic it runs under (18 and 6), so all
+    // 8 cycles are hidden. The fpmuls followed at once by an fpadd hide nothing.
+    const auto t = tsim::topologies::time_code(code, cpu);
+    CHECK(t.overlapped == 8);
+    CHECK(t.total == sum - 8);
+    code.integer_concurrent_with_fpu = false;
+    CHECK(tsim::topologies::time_code(code, cpu).total == sum);
+}
+
+TEST_CASE("integer instructions under an FPU arithmetic instruction are hidden only up to its cycles", "[task_code]") {
+    const auto cpu = t805();
+    using tsim::topologies::TaskInstruction;
+    const std::size_t row = tsim::topologies::overhead_row;
+    TaskCode code;
+    code.precision = db;
+    code.integer_concurrent_with_fpu = true;
+    // fpadd, then more integer work than its cycles before the next FPU instruction: the FPU
+    // finishes first, and the store starts when the integer unit reaches it.
+    const std::int64_t add = cpu.fp_add.at(db), ldl = cpu.load_local;
+    const std::int64_t loads = add / ldl + 2;  // ldl's: their cycles exceed fpadd's by ldl at least
+    code.instructions.push_back({Op::fpadd, row});
+    for (std::int64_t k = 0; k < loads; ++k) code.instructions.push_back({Op::ldl, row});
+    code.instructions.push_back({Op::fpstnl, row});
+    const auto t = tsim::topologies::time_code(code, cpu);
+    CHECK(t.overlapped == add);  // all of the fpadd runs under the ldl's
+    CHECK(t.total == loads * ldl + cpu.fp_store.at(db));
 }
 
 TEST_CASE("a 3x3 matrix product needs prefixes for the operands beyond word 15", "[task_code]") {
@@ -157,7 +184,7 @@ TEST_CASE("a subtraction whose right operand is deeper reverses the FPU stack", 
     CHECK(opcodes(code) == expected);
 }
 
-TEST_CASE("the cycle total is the sum over the generated sequence, by row and by class", "[task_code]") {
+TEST_CASE("the cycle total is the sum over the generated sequence less what ran under the FPU; rows and classes add up to the sum", "[task_code]") {
     Recording r;
     const Counted a = r.input(1), b = r.input(2);
     const Counted s = sqrt(a * a + b * b);
@@ -168,9 +195,13 @@ TEST_CASE("the cycle total is the sum over the generated sequence, by row and by
     std::int64_t sum = 0;
     for (const auto& in : code.instructions) sum += tsim::topologies::instruction_cycles(in.op, db, cpu);
     const auto t = tsim::topologies::time_code(code, cpu);
-    CHECK(t.total == sum);
+    CHECK(t.total == sum - t.overlapped);
     CHECK(std::accumulate(t.rows.begin(), t.rows.end(), std::int64_t{0}) == sum);
     CHECK(std::accumulate(t.classes.begin(), t.classes.end(), std::int64_t{0}) == sum);
+    // What overlaps is integer work, and at most all of it.
+    const auto integer = t.classes[static_cast<std::size_t>(tsim::topologies::InstructionClass::integer)];
+    CHECK(t.overlapped > 0);
+    CHECK(t.overlapped <= integer);
     CHECK(count(code, Op::call) == 1);
     CHECK(count(code, Op::lend) == 1);
 }

@@ -42,6 +42,9 @@ void text_block(std::string& out, const char* title, const std::array<Quantity, 
     for (std::size_t i = 0; i < topologies::instruction_class_count; ++i)
         line(fmt::format("[{}]", topologies::name_of(static_cast<topologies::InstructionClass>(i))),
              [i](const CodeCycles& k) { return k.classes[i]; });
+    // Subtracted so that the column adds up to the total: the integer instructions that ran while
+    // the FPU computed (task_code.hpp, CodeCycles).
+    line("[overlapped with FPU]", [](const CodeCycles& k) { return -k.overlapped; });
     line("total cycles", [](const CodeCycles& k) { return k.total; });
     line("total us", [&](const CodeCycles& k) { return fmt::format("{:.1f}", microseconds(k.total, c.cpu)); });
 }
@@ -53,7 +56,7 @@ nlohmann::ordered_json task_json(const OpGraph& g, const std::array<Quantity, N>
     for (Quantity q : rows) r[std::string(dynamics::name_of(q))] = k.rows[static_cast<std::size_t>(q)];
     for (std::size_t i = 0; i < topologies::instruction_class_count; ++i)
         cl[std::string(topologies::name_of(static_cast<topologies::InstructionClass>(i)))] = k.classes[i];
-    return {{"rows", r}, {"call_loop", k.rows[topologies::overhead_row]}, {"classes", cl}, {"total", k.total},
+    return {{"rows", r}, {"call_loop", k.rows[topologies::overhead_row]}, {"classes", cl}, {"overlapped", k.overlapped}, {"total", k.total},
             {"us", microseconds(k.total, c.cpu)}};
 }
 

@@ -9,6 +9,7 @@ CodeModel read_code_model(const JsonReader& document) {
     CodeModel c;
     // Two registers at least: a binary operation takes both its operands from the stack.
     c.fpu_stack_registers = static_cast<int>(f.value("fpu_stack_registers", "registers").as_integer(2, 16));
+    c.integer_concurrent_with_fpu = f.value("integer_concurrent_with_fpu", "boolean").as_bool();
     f.finish();
     return c;
 }

@@ -168,6 +168,7 @@ private:
 
 TaskCode generate_task_code(const OpGraph& graph, sim::Precision precision, bool task_overhead, const CodeModel& model) {
     TaskCode code = Generator(graph, precision, model.fpu_stack_registers).run();
+    code.integer_concurrent_with_fpu = model.integer_concurrent_with_fpu;
     if (task_overhead) {
         code.instructions.push_back({Opcode::call, overhead_row});
         code.instructions.push_back({Opcode::lend, overhead_row});

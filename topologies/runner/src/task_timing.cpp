@@ -1,6 +1,8 @@
 // Timing of generated task code with the CPU's instruction table (configs/hardware/t805.json).
 #include "tsim/runner/task_code.hpp"
 
+#include <algorithm>
+
 namespace tsim::topologies {
 
 std::string_view name_of(InstructionClass c) noexcept {
@@ -93,13 +95,29 @@ std::int64_t instruction_cycles(Opcode op, sim::Precision precision, const sim::
 
 CodeCycles time_code(const TaskCode& code, const sim::CpuParameters& cpu) {
     CodeCycles c;
+    // The two units' clocks, in cycles from the start: the integer unit's next free cycle and the
+    // cycle the FPU finishes its current arithmetic instruction.
+    std::int64_t integer_at = 0, fpu_free_at = 0, sum = 0;
     for (const TaskInstruction& in : code.instructions) {
         const std::int64_t n = instruction_cycles(in.op, code.precision, cpu);
-        c.total += n;
+        sum += n;
         c.rows[in.row] += n;
-        c.classes[static_cast<std::size_t>(class_of(in.op))] += n;
+        const InstructionClass k = class_of(in.op);
+        c.classes[static_cast<std::size_t>(k)] += n;
         ++c.instructions[static_cast<std::size_t>(in.op)];
+        if (!code.integer_concurrent_with_fpu) {
+            integer_at += n;
+        } else if (k == InstructionClass::integer) {
+            integer_at += n;  // runs under the FPU's arithmetic, if any is in progress
+        } else if (k == InstructionClass::fpu_arithmetic && in.op != Opcode::sin_call && in.op != Opcode::cos_call) {
+            fpu_free_at = std::max(integer_at, fpu_free_at) + n;  // issued; the integer unit goes on
+            integer_at = fpu_free_at - n;
+        } else {
+            integer_at = fpu_free_at = std::max(integer_at, fpu_free_at) + n;  // needs both units
+        }
     }
+    c.total = std::max(integer_at, fpu_free_at);
+    c.overlapped = sum - c.total;
     return c;
 }
 

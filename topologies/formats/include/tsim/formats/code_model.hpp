@@ -10,6 +10,9 @@ namespace tsim::topologies {
 
 struct CodeModel {
     int fpu_stack_registers = 0;  // the FPU's evaluation stack (T805 datasheet: FA, FB, FC)
+    // The integer unit runs on while the FPU computes (T805 datasheet, "Floating point unit"), so
+    // the address arithmetic of the next operand overlaps an FPU arithmetic instruction.
+    bool integer_concurrent_with_fpu = false;
 };
 
 // Reads a code model file (the parameter-file format of configs/hardware/).

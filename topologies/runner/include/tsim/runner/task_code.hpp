@@ -46,6 +46,8 @@ struct TaskInstruction {
 
 struct TaskCode {
     sim::Precision precision = sim::Precision::double_precision;
+    // Whether the integer unit runs on while the FPU computes (code_model.json), for time_code.
+    bool integer_concurrent_with_fpu = false;
     std::vector<TaskInstruction> instructions;
 };
 
@@ -57,8 +59,20 @@ TaskCode generate_task_code(const dynamics::OpGraph& graph, sim::Precision preci
 // Cycles of one instruction on `cpu`, its memory placement included.
 std::int64_t instruction_cycles(Opcode op, sim::Precision precision, const sim::CpuParameters& cpu) noexcept;
 
+// The code's time on the two units of the T805 (datasheet, "Floating point unit": the FPU runs
+// concurrently with the processor unit). An FPU arithmetic instruction (fpadd, fpsub, fpmul,
+// fpdiv, fpsqrt) occupies the FPU for its table cycles while the integer unit goes on with the
+// instructions that follow it; the next instruction that needs the FPU (a load, a store, fprev,
+// another arithmetic, a library routine) or a control transfer (call, lend) waits until the FPU is
+// free. So the integer instructions between an arithmetic instruction and the next FPU one
+// (the pointer loads and address arithmetic of the next operand) are hidden, up to the arithmetic's
+// cycles. Without the concurrency (code_model.json) every instruction runs in turn.
+// `total` is the time of the sequence: the sum of its instructions' cycles minus `overlapped`.
+// `rows`, `classes` and `instructions` attribute each instruction's own cycles (their sums are
+// the sum of the sequence, before the overlap).
 struct CodeCycles {
     std::int64_t total = 0;
+    std::int64_t overlapped = 0;  // integer cycles executed while the FPU computed
     std::array<std::int64_t, dynamics::quantity_count + 1> rows{};  // by row, overhead_row last
     std::array<std::int64_t, instruction_class_count> classes{};
     std::array<std::int64_t, opcode_count> instructions{};  // how many of each opcode
