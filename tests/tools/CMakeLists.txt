@@ -4,6 +4,12 @@ tsim_add_test(test_tools
   LIBS tsim_runner tsim_sweep tsim_programs)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tools/tsim)
 
+# The run report's writers (tools/tsim/run_report_writers.cpp) on the default job's report.
+tsim_add_test(test_report_writers
+  SOURCES run_report_writers_test.cpp ${PROJECT_SOURCE_DIR}/tools/tsim/run_report_writers.cpp
+  LIBS tsim_runner tsim_sweep tsim_programs)
+target_include_directories(test_report_writers PRIVATE ${PROJECT_SOURCE_DIR}/tools/tsim)
+
 # The tsim program's JSON and CSV outputs, read back by a parser.
 tsim_add_test(test_json_output
   SOURCES json_output_test.cpp

@@ -47,7 +47,9 @@ std::string fixed2(const std::optional<double>& v) { return v ? fmt::format("{:.
 
 std::string label(const VariantReport& v) { return variant_label(v.variant, v.buffering); }
 
-Picoseconds host_io(const VariantReport& v) { return time(v.runs.at(0).fields, "period_s") - time(v.runs.at(1).fields, "period_s"); }
+Picoseconds host_io(const VariantReport& v) {
+    return time(run_of(v, Feeding::host_fed).fields, "period_s") - time(run_of(v, Feeding::free_running).fields, "period_s");
+}
 
 std::string formula_text(Variant v, Buffering b) {
     switch (v) {
@@ -66,12 +68,12 @@ std::string startup_text(Fields f) {
     return fmt::format("{}/{}", std::get<std::uint64_t>(settle), count(f, "settle_cycle"));
 }
 
-std::string summary_rows(const RunReport& report, std::size_t feeding) {
+std::string summary_rows(const RunReport& report, Feeding feeding) {
     std::string out = fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", "variant",
                                   "procs", "period", "formula", "ratio", "latency", "1st tau", "settle", "settled at",
                                   "speedup", "effic.", "platform");
     for (const VariantReport& v : report.variants) {
-        const Fields f = v.runs.at(feeding).fields;
+        const Fields f = run_of(v, feeding).fields;
         out += fmt::format("{:<17} {:>5} {:>10} {:>10} {:>6.3f} {:>10} {:>10} {:>7} {:>10} {:>8} {:>6}  {}\n", label(v),
                            count(v.identity, "processors"), us(time(f, "period_s")), us(time(f, "formula_s")),
                            field_as<double>(f, "ratio"), us(time(f, "latency_s")), us(time(f, "first_tau_s")),
@@ -192,9 +194,9 @@ std::string report_table(const RunReport& report) {
                                   field_as<double>(h, "dt_s"), text(h, "precision"), text(h, "predictor"),
                                   text(h, "implementation"));
     out += "\nhost fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)\n";
-    out += summary_rows(report, 0);
+    out += summary_rows(report, Feeding::host_fed);
     out += "\nfree running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)\n";
-    out += summary_rows(report, 1);
+    out += summary_rows(report, Feeding::free_running);
     out += "\nhost I/O (host-fed period - free-running period):";
     for (const VariantReport& v : report.variants) out += fmt::format(" {} {}", label(v), us(host_io(v)));
     out += "\n";
@@ -204,7 +206,7 @@ std::string report_table(const RunReport& report) {
         out += fmt::format("C004 connections made for {}: {}\n", label(v), fmt::join(connections, " "));
     }
     for (const VariantReport& v : report.variants)
-        for (const RunRow& run : v.runs) out += details(v, run);
+        for (const Feeding f : {Feeding::host_fed, Feeding::free_running}) out += details(v, run_of(v, f));
     return out;
 }
 
@@ -215,10 +217,10 @@ std::string report_json(const RunReport& report) {
     for (const VariantReport& v : report.variants) {
         Json entry = Json::object();
         add_fields(entry, v.identity);
-        add_fields(entry, v.runs.at(0).fields);
+        add_fields(entry, run_of(v, Feeding::host_fed).fields);
         entry["host_io_s"] = host_io(v).seconds();
         Json free_running = Json::object();
-        add_fields(free_running, v.runs.at(1).fields);
+        add_fields(free_running, run_of(v, Feeding::free_running).fields);
         entry["free_running"] = std::move(free_running);
         out["variants"].push_back(std::move(entry));
     }

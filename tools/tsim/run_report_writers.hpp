@@ -10,7 +10,8 @@
 
 namespace tsim::tools {
 
-// The table and the JSON need each variant's runs to be [host fed, free running].
+// The table and the JSON need each variant to have a host-fed and a free-running run (found by
+// RunRow::feeding, in whatever order they are).
 std::string report_table(const topologies::RunReport& report);
 std::string report_json(const topologies::RunReport& report);
 std::string report_csv(const topologies::RunReport& report);

@@ -105,6 +105,12 @@ VariantReport variant_report(std::span<const MeasuredRun> runs) {
     return v;
 }
 
+const RunRow& run_of(const VariantReport& variant, Feeding feeding) {
+    for (const RunRow& r : variant.runs)
+        if (r.feeding == feeding) return r;
+    throw std::logic_error(fmt::format("the run report has no {} run of {}", to_string(feeding), to_string(variant.variant)));
+}
+
 const ReportValue& field(std::span<const ReportField> fields, std::string_view name) {
     for (const ReportField& f : fields)
         if (f.name == name) return f.value;

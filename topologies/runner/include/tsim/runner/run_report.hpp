@@ -70,6 +70,9 @@ std::vector<ReportField> run_report_header(const Experiment& experiment, std::si
 // `runs` are one variant's runs, each fed its own way; they share its identity.
 VariantReport variant_report(std::span<const MeasuredRun> runs);
 
+// The variant's run fed as `feeding` (std::logic_error if it has none: a writer's bug).
+const RunRow& run_of(const VariantReport& variant, Feeding feeding);
+
 // The field of that name among `fields` (std::logic_error if there is none: a writer's bug).
 const ReportValue& field(std::span<const ReportField> fields, std::string_view name);
 template <class T>
