@@ -29,6 +29,7 @@ struct ParameterKind {
     std::string_view name;
     std::string_view column;
     ValueType type;
+    ParameterRole role;
     std::string_view key;  // the experiment key it sets; "" for the parameters with their own edit
     std::string_view meaning;
     std::array<std::string_view, 4> choices{};  // for ValueType::choice
@@ -38,32 +39,32 @@ struct ParameterKind {
 constexpr std::string_view set_prefix = "set:";
 
 constexpr ParameterKind kinds[] = {
-    {"link_speed_mbit_s", "link_speed_mbit_s", ValueType::link_speed, "link_speed_mbit_s",
+    {"link_speed_mbit_s", "link_speed_mbit_s", ValueType::link_speed, ParameterRole::experiment_key, "link_speed_mbit_s",
      "every link's speed in Mbit/s"},
-    {"clock_mhz", "clock_mhz", ValueType::positive_number, "overrides.cpu.clock_mhz.value",
+    {"clock_mhz", "clock_mhz", ValueType::positive_number, ParameterRole::experiment_key, "overrides.cpu.clock_mhz.value",
      "the T805 clock in MHz (speed grade)"},
-    {"robot", "robot", ValueType::path, "robot", "the robot file (relative to the sweep file)"},
-    {"trajectory", "trajectory", ValueType::path, "trajectory", "the trajectory file (relative to the sweep file)"},
-    {"dof", "dof", ValueType::integer, "robot",
+    {"robot", "robot", ValueType::path, ParameterRole::path, "robot", "the robot file (relative to the sweep file)"},
+    {"trajectory", "trajectory", ValueType::path, ParameterRole::path, "trajectory", "the trajectory file (relative to the sweep file)"},
+    {"dof", "dof", ValueType::integer, ParameterRole::arm, "robot",
      "a generated arm of N general links, arms/armN.json beside the sweep file, and its motion "
      "arms/armN_sinusoid.json (sets trajectory too)", {}, 1, 64},
-    {"variant", "variant", ValueType::choice, "variants",
+    {"variant", "variant", ValueType::choice, ParameterRole::variant, "variants",
      "the one variant run (its entry of the base experiment if it has one, else its generated mapping)",
      {"sequential", "prediction", "modified", "wavefront"}},
-    {"boards", "boards", ValueType::integer, "platform",
+    {"boards", "boards", ValueType::integer, ParameterRole::boards, "platform",
      "the platform: N Fast9 boards, the platform named fast9xN (configs/boards/fast9xN.json)", {}, 1, 99},
-    {"precision", "precision", ValueType::choice, "precision", "float or double", {"float", "double"}},
-    {"memory", "memory", ValueType::choice, "overrides.cpu.memory_placement.value",
+    {"precision", "precision", ValueType::choice, ParameterRole::experiment_key, "precision", "float or double", {"float", "double"}},
+    {"memory", "memory", ValueType::choice, ParameterRole::experiment_key, "overrides.cpu.memory_placement.value",
      "where code and data live: on_chip or external", {"on_chip", "external"}},
-    {"dt", "dt_s", ValueType::positive_number, "dt_s", "the sample period in seconds"},
-    {"predictor", "predictor", ValueType::choice, "predictor", "hold or linear", {"hold", "linear"}},
-    {"implementation", "implementation", ValueType::choice, "implementation",
+    {"dt", "dt_s", ValueType::positive_number, ParameterRole::experiment_key, "dt_s", "the sample period in seconds"},
+    {"predictor", "predictor", ValueType::choice, ParameterRole::experiment_key, "predictor", "hold or linear", {"hold", "linear"}},
+    {"implementation", "implementation", ValueType::choice, ParameterRole::experiment_key, "implementation",
      "the task code: general (one routine for every link) or specialised (per link)", {"general", "specialised"}},
-    {"samples", "samples", ValueType::integer, "samples", "the number of samples", {}, 1, 1'000'000},
-    {"buffering", "buffering", ValueType::choice, "variants",
+    {"samples", "samples", ValueType::integer, ParameterRole::experiment_key, "samples", "the number of samples", {}, 1, 1'000'000},
+    {"buffering", "buffering", ValueType::choice, ParameterRole::buffering, "variants",
      "every variant's mapping single- or double-buffered (an inline mapping; after the variant is chosen)",
      {"single", "double"}},
-    {"feeding", "feeding", ValueType::choice, "",
+    {"feeding", "feeding", ValueType::choice, ParameterRole::feeding, "",
      "how the samples are fed: host_fed (the paper's scheme) or free_running (no host traffic)",
      {"host_fed", "free_running"}},
 };
@@ -146,12 +147,12 @@ void check_value(const JsonReader& r, const ParameterKind* kind, const Sweep& sw
         }
         case ValueType::integer:
             r.as_integer(kind->lo, kind->hi);
-            if (kind->name == "boards") {
+            if (kind->role == ParameterRole::boards) {
                 const std::string name = fmt::format("fast9x{}", r.value().get<long long>());
                 if (!locate_named(board_search_dirs(sweep.experiment_file), name))
                     throw r.error(fmt::format("no platform {} for this many boards", name));
             }
-            if (kind->name == "dof")
+            if (kind->role == ParameterRole::arm)
                 for (const std::string& path : arm_files(r.file(), r.value().get<long long>()))
                     if (!fs::exists(path)) throw r.error(fmt::format("no generated arm file {}", path));
             break;
@@ -179,14 +180,16 @@ SweepParameter read_parameter(const std::string& name, const JsonReader& list, c
     SweepParameter p;
     p.name = name;
     if (name.starts_with(set_prefix)) {
-        p.column = name.substr(set_prefix.size());
+        p.column = p.key = name.substr(set_prefix.size());
         if (p.column.empty()) throw list.error("\"set:\" needs an experiment key, e.g. \"set:overrides.cpu.loop.value\"");
     } else {
         kind = find_kind(name);
         if (!kind)
             throw list.error(fmt::format("unknown parameter \"{}\" (did you mean \"{}\"? known: {})", name,
                                          closest_name(name), known_names()));
+        p.role = kind->role;
         p.column = kind->column;
+        p.key = kind->key;
     }
     p.where = Location::of(list);
     const auto values = list.as_array();
@@ -240,26 +243,27 @@ void set_buffering(json& doc, const json& value) {
 // Writes one parameter's value into an experiment document.
 void apply_parameter(json& doc, const SweepParameter& p, const json& value) {
     const auto set = [&](std::string_view key, const json& v) { apply_setting(doc, key, v.dump()); };
-    if (p.name.starts_with(set_prefix)) return set(p.column, value);
-    const ParameterKind& kind = *find_kind(p.name);
-    if (kind.type == ValueType::path) return set(kind.key, absolute_from(p.where.file, value.get<std::string>()));
-    if (kind.name == "dof") {
-        const auto files = arm_files(p.where.file, value.get<long long>());
-        set("robot", fs::absolute(files[0]).lexically_normal().string());
-        return set("trajectory", fs::absolute(files[1]).lexically_normal().string());
+    switch (p.role) {
+        case ParameterRole::experiment_key: return set(p.key, value);
+        case ParameterRole::path: return set(p.key, absolute_from(p.where.file, value.get<std::string>()));
+        case ParameterRole::arm: {
+            const auto files = arm_files(p.where.file, value.get<long long>());
+            set("robot", fs::absolute(files[0]).lexically_normal().string());
+            return set("trajectory", fs::absolute(files[1]).lexically_normal().string());
+        }
+        case ParameterRole::boards: return set(p.key, json(fmt::format("fast9x{}", value.get<long long>())));
+        case ParameterRole::buffering: return set_buffering(doc, value);
+        case ParameterRole::variant: {
+            // Keep the base experiment's entry for this variant (its mapping, its platform) if it has one.
+            json entry = value;
+            if (auto it = doc.find("variants"); it != doc.end() && it->is_array())
+                for (const json& v : *it)
+                    if (v == value || (v.is_object() && v.value("variant", json()) == value)) entry = v;
+            doc["variants"] = json::array({entry});
+            return;
+        }
+        case ParameterRole::feeding: return;  // not an edit: Sweep::run takes it as the run's feeding
     }
-    if (kind.name == "boards") return set(kind.key, json(fmt::format("fast9x{}", value.get<long long>())));
-    if (kind.name == "buffering") return set_buffering(doc, value);
-    if (kind.name == "variant") {
-        // Keep the base experiment's entry for this variant (its mapping, its platform) if it has one.
-        json entry = value;
-        if (auto it = doc.find("variants"); it != doc.end() && it->is_array())
-            for (const json& v : *it)
-                if (v == value || (v.is_object() && v.value("variant", json()) == value)) entry = v;
-        doc["variants"] = json::array({entry});
-        return;
-    }
-    set(kind.key, value);
 }
 
 }  // namespace
@@ -290,15 +294,90 @@ SweepRun Sweep::run(std::size_t index) const {
         }
     };
     for (std::size_t p = 0; p < parameters.size(); ++p) {
-        if (parameters[p].name == "feeding")
+        if (parameters[p].role == ParameterRole::feeding)
             r.feeding = parse_feeding(parameters[p].values[r.value_of[p]].get<std::string>()).value();  // a choice the reader checked
-        else if (parameters[p].name != "buffering")
+        else if (parameters[p].role != ParameterRole::buffering)
             apply(p);
     }
     for (std::size_t p = 0; p < parameters.size(); ++p)
-        if (parameters[p].name == "buffering") apply(p);
+        if (parameters[p].role == ParameterRole::buffering) apply(p);
     return r;
 }
+
+namespace {
+
+// The base experiment, inline or a file, with the sweep's "set" edits made.
+void read_base_experiment(const JsonReader& r, Sweep& s) {
+    const JsonReader base = r.at("experiment");
+    if (base.is_object()) {
+        s.experiment = base.value();
+        s.experiment_file = s.file;
+    } else {
+        s.experiment_file = locate(s.file, base.as_string());
+        s.experiment = load_json_file(s.experiment_file);
+    }
+    if (auto set = r.find("set")) {
+        if (!set->is_object()) throw set->error("expected an object of experiment keys and values");
+        for (auto it = set->value().begin(); it != set->value().end(); ++it) {
+            set->allow(it.key());
+            try {
+                apply_setting(s.experiment, it.key(), it.value().dump());
+            } catch (const InputError& e) {
+                throw set->error_at(it.key(), e.message());
+            }
+        }
+    }
+}
+
+// One axis: a `vary` parameter alone, or a `zip` group's parameters (lists of one length).
+void add_axis(Sweep& s, const JsonReader& group, const std::vector<std::string>& names, bool zipped) {
+    SweepAxis axis;
+    for (const std::string& name : names) {
+        const JsonReader list = group.at(name);
+        for (const auto& p : s.parameters)
+            if (p.name == name) throw list.error(fmt::format("parameter \"{}\" is varied twice", name));
+        SweepParameter p = read_parameter(name, list, s);
+        if (zipped && axis.size != 0 && p.values.size() != axis.size)
+            throw list.error(fmt::format("a zip group's lists have one length: this one has {} values, the "
+                                         "group's first {}",
+                                         p.values.size(), axis.size));
+        axis.size = p.values.size();
+        axis.parameters.push_back(s.parameters.size());
+        s.parameters.push_back(std::move(p));
+    }
+    if (!names.empty()) s.axes.push_back(std::move(axis));
+}
+
+// The axes in the order the file lists them (`ordered` is the document with its key order).
+void read_axes(const JsonReader& r, const nlohmann::ordered_json& ordered, Sweep& s) {
+    if (const auto vary = r.find("vary")) {
+        if (!vary->is_object()) throw vary->error("expected an object: parameter name -> list of values");
+        for (const std::string& name : keys_in_file_order(ordered["vary"])) add_axis(s, *vary, {name}, false);
+    }
+    if (const auto zip = r.find("zip")) {
+        const auto groups = zip->as_array();
+        for (std::size_t g = 0; g < groups.size(); ++g) {
+            if (!groups[g].is_object()) throw groups[g].error("expected an object: parameter name -> list of values");
+            const auto names = keys_in_file_order(ordered["zip"][g]);
+            if (names.empty()) throw groups[g].error("empty zip group");
+            add_axis(s, groups[g], names, true);
+        }
+    }
+    if (s.parameters.empty()) throw r.error("nothing to vary: give \"vary\" or \"zip\" at least one parameter");
+}
+
+// What identifies the sweep's runs (a resumed table must match it): the experiment and the axes.
+std::uint64_t fingerprint_of(const Sweep& s) {
+    json identity = {{"experiment", s.experiment}, {"axes", json::array()}};
+    for (const auto& a : s.axes) {
+        json axis = json::array();
+        for (const std::size_t p : a.parameters) axis.push_back({s.parameters[p].name, s.parameters[p].values});
+        identity["axes"].push_back(axis);
+    }
+    return fnv1a(identity.dump());
+}
+
+}  // namespace
 
 Sweep parse_sweep(const std::string& text, const std::string& file) {
     const json document = parse_json_text(text, file);
@@ -313,59 +392,8 @@ Sweep parse_sweep(const std::string& text, const std::string& file) {
     Sweep s;
     s.file = file;
     s.name = r.string_or("name", fs::path(file).stem().string());
-    const JsonReader base = r.at("experiment");
-    if (base.is_object()) {
-        s.experiment = base.value();
-        s.experiment_file = file;
-    } else {
-        s.experiment_file = locate(file, base.as_string());
-        s.experiment = load_json_file(s.experiment_file);
-    }
-    if (auto set = r.find("set")) {
-        if (!set->is_object()) throw set->error("expected an object of experiment keys and values");
-        for (auto it = set->value().begin(); it != set->value().end(); ++it) {
-            set->allow(it.key());
-            try {
-                apply_setting(s.experiment, it.key(), it.value().dump());
-            } catch (const InputError& e) {
-                throw set->error_at(it.key(), e.message());
-            }
-        }
-    }
-
-    const auto add_axis = [&](const JsonReader& group, const std::vector<std::string>& names, bool zipped) {
-        SweepAxis axis;
-        for (const std::string& name : names) {
-            const JsonReader list = group.at(name);
-            for (const auto& p : s.parameters)
-                if (p.name == name) throw list.error(fmt::format("parameter \"{}\" is varied twice", name));
-            SweepParameter p = read_parameter(name, list, s);
-            if (zipped && axis.size != 0 && p.values.size() != axis.size)
-                throw list.error(fmt::format("a zip group's lists have one length: this one has {} values, the "
-                                             "group's first {}",
-                                             p.values.size(), axis.size));
-            axis.size = p.values.size();
-            axis.parameters.push_back(s.parameters.size());
-            s.parameters.push_back(std::move(p));
-        }
-        if (!names.empty()) s.axes.push_back(std::move(axis));
-    };
-    const auto vary = r.find("vary");
-    if (vary) {
-        if (!vary->is_object()) throw vary->error("expected an object: parameter name -> list of values");
-        for (const std::string& name : keys_in_file_order(ordered["vary"])) add_axis(*vary, {name}, false);
-    }
-    const auto zip = r.find("zip");
-    if (zip) {
-        const auto groups = zip->as_array();
-        for (std::size_t g = 0; g < groups.size(); ++g) {
-            if (!groups[g].is_object()) throw groups[g].error("expected an object: parameter name -> list of values");
-            const auto names = keys_in_file_order(ordered["zip"][g]);
-            if (names.empty()) throw groups[g].error("empty zip group");
-            add_axis(groups[g], names, true);
-        }
-    }
-    if (s.parameters.empty()) throw r.error("nothing to vary: give \"vary\" or \"zip\" at least one parameter");
+    read_base_experiment(r, s);
+    read_axes(r, ordered, s);
     r.finish();
 
     s.runs = 1;
@@ -373,13 +401,7 @@ Sweep parse_sweep(const std::string& text, const std::string& file) {
         if (s.runs > std::numeric_limits<std::size_t>::max() / a.size) throw r.error("too many runs");
         s.runs *= a.size;
     }
-    json identity = {{"experiment", s.experiment}, {"axes", json::array()}};
-    for (const auto& a : s.axes) {
-        json axis = json::array();
-        for (const std::size_t p : a.parameters) axis.push_back({s.parameters[p].name, s.parameters[p].values});
-        identity["axes"].push_back(axis);
-    }
-    s.fingerprint = fnv1a(identity.dump());
+    s.fingerprint = fingerprint_of(s);
     // Every run's experiment must take its edits (a key through a non-object is found here, not
     // in the middle of the sweep): the first value of each parameter is tried now.
     (void)s.run(0);

@@ -18,10 +18,25 @@
 
 namespace tsim::topologies {
 
+// What a parameter's value does to a run: the edit it makes of the experiment document, or, for
+// the feeding, which run of the experiment is made (sweep.cpp's table of parameters gives each
+// name its role).
+enum class ParameterRole : std::uint8_t {
+    experiment_key,  // sets one experiment key (`--set`), e.g. link_speed_mbit_s, "set:KEY"
+    path,            // sets a file key, the path taken relative to the sweep file
+    arm,             // dof: a generated arm's robot and trajectory files
+    boards,          // the platform fast9xN
+    variant,         // the one variant run
+    buffering,       // every variant's mapping's buffering (applied after the variant is chosen)
+    feeding,         // host fed or free running: no edit, the run's feeding
+};
+
 // One parameter of a sweep with the values it takes.
 struct SweepParameter {
+    ParameterRole role = ParameterRole::experiment_key;
     std::string name;    // as written in the sweep file ("link_speed_mbit_s", "set:overrides.cpu.loop.value")
     std::string column;  // its CSV column, with its unit ("link_speed_mbit_s")
+    std::string key;     // the experiment key its value sets ("overrides.cpu.clock_mhz.value"); "" if none
     std::vector<nlohmann::json> values;
     std::vector<std::string> cells;  // each value as its CSV cell
     Location where;                  // the parameter's list in the sweep file
