@@ -1,6 +1,8 @@
 #pragma once
 // Shared helpers of the runner tests: an experiment as a patch over the default job, all its
 // variants run, and an arm of n general links on three cabled Fast9 boards.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -70,10 +72,12 @@ inline nlohmann::json general_arm(std::size_t n, std::string_view tag) {
                                                {g.inertia(2, 0), g.inertia(2, 1), g.inertia(2, 2)}}}});
         sinusoid.push_back({{"offset", 0.1 * static_cast<double>(i)}, {"amplitude", 0.3}, {"frequency_hz", 1}, {"phase", 0}});
     }
-    // One pair of files per caller (tag) and n: test cases that ctest runs at the same time never
-    // share one.
-    const auto robot_path = dir / fmt::format("tsim_{}_robot_{}.json", tag, n);
-    const auto trajectory_path = dir / fmt::format("tsim_{}_trajectory_{}.json", tag, n);
+    // One pair of files per caller (tag), n and process: test cases that ctest runs at the same
+    // time never share one, nor do two builds' test runs at once (without the process id, one
+    // run could read a file another was rewriting: a test failed that way once, with two
+    // worktrees' suites running together).
+    const auto robot_path = dir / fmt::format("tsim_{}_robot_{}_{}.json", tag, n, ::getpid());
+    const auto trajectory_path = dir / fmt::format("tsim_{}_trajectory_{}_{}.json", tag, n, ::getpid());
     std::ofstream(robot_path) << robot.dump();
     std::ofstream(trajectory_path) << nlohmann::json{{"sinusoid", sinusoid}}.dump();
     return {{"robot", robot_path.string()},
