@@ -2,6 +2,8 @@
 // and the JSON pointer (or CSV line).
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +39,7 @@ std::string with_link_field(const std::string& key, const std::string& value) {
 struct TempFile {
     std::filesystem::path path;
     TempFile(const std::string& name, const std::string& content)
-        : path(std::filesystem::temp_directory_path() / ("tsim_dynamics_test_" + name)) {
+        : path(std::filesystem::temp_directory_path() / ("tsim_dynamics_test_" + name + "_" + std::to_string(::getpid()))) {
         std::ofstream(path) << content;
     }
     ~TempFile() { std::filesystem::remove(path); }

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -21,7 +23,7 @@ namespace fs = std::filesystem;
 // that they can be opened; the runner reads them) and an experiment file written from `experiment`.
 struct Scratch {
     fs::path dir;
-    explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("tsim_topologies_" + name)) {
+    explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("tsim_topologies_" + name + "_" + std::to_string(::getpid()))) {
         fs::remove_all(dir);
         fs::create_directories(dir);
         for (const char* part : {"cpu", "c004", "host"}) write(std::string(part) + ".json", R"({"clock_mhz": 25, "nested": {"x": 1}})");

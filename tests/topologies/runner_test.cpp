@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "runner_test_support.hpp"
+#include "support/scratch_dir.hpp"
 #include "tsim/dynamics/operation_counts.hpp"
 #include "tsim/dynamics/variants.hpp"
 #include "tsim/runner/experiment_runner.hpp"
@@ -179,14 +180,15 @@ TEST_CASE("halving the link speed nearly doubles a transfer's time, as the per-b
     // next over a link that carries nothing else. At 20 Mbit/s a byte costs about 11 bit times of
     // 50 ns, at 10 Mbit/s of 100 ns; the fixed parts (set-up cycles, the engine's memory time)
     // do not scale, so the ratio lies a little below 2 (the datasheet's 1740 vs 910 Kbytes/s is 1.91).
-    std::ofstream(std::filesystem::temp_directory_path() / "tsim_one_joint.json")
+    const tsim::test::ScratchDir scratch("tsim_one_joint");
+    std::ofstream(scratch / "robot.json")
         << R"({"name": "one", "gravity": [0, 0, -9.81], "links": [{"joint": "revolute", "a": 0.3, "alpha": 0.5, "d": 0.1, "theta": 0,
               "mass": 2, "com": [0.1, 0, 0], "inertia": [[0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]}]})";
-    std::ofstream(std::filesystem::temp_directory_path() / "tsim_one_joint_trajectory.json")
+    std::ofstream(scratch / "trajectory.json")
         << R"({"sinusoid": [{"offset": 0, "amplitude": 0.5, "frequency_hz": 1, "phase": 0}]})";
-    const auto at = [](int speed) {
-        const nlohmann::json j = {{"robot", (std::filesystem::temp_directory_path() / "tsim_one_joint.json").string()},
-                                  {"trajectory", (std::filesystem::temp_directory_path() / "tsim_one_joint_trajectory.json").string()},
+    const auto at = [&](int speed) {
+        const nlohmann::json j = {{"robot", scratch / "robot.json"},
+                                  {"trajectory", scratch / "trajectory.json"},
                                   {"variants", {"prediction"}},
                                   {"link_speed_mbit_s", speed}};
         return *run_all(j, 10).runs.front().components.forward_to_backward.front();
