@@ -6,6 +6,7 @@ add_library(tsim_formats
   src/document_kind.cpp
   src/experiment.cpp
   src/generated_board.cpp
+  src/generated_boards.cpp
   src/input_error.cpp
   src/json_reader.cpp
   src/link_end.cpp

@@ -6,22 +6,11 @@
 #include <fmt/format.h>
 
 #include "tsim/formats/location.hpp"
+#include "topology_shape.hpp"
 
 namespace tsim::topologies {
 
 namespace {
-
-struct Wire {
-    std::size_t a;
-    int link_a;
-    std::size_t b;
-    int link_b;
-};
-
-struct Shape {
-    std::size_t nodes = 0;
-    std::vector<Wire> wires;
-};
 
 // Link numbers: along a chain link 2 goes to the next node's link 1 (the Fast9 and B008 pipe,
 // configs/boards/); across, link 3 goes to the next row's link 0.
@@ -90,15 +79,17 @@ std::size_t check_total(const JsonReader& at, long long nodes) {
     return static_cast<std::size_t>(nodes);
 }
 
-Shape read_shape(const JsonReader& g, int links) {
+}  // namespace
+
+Shape read_shape(const JsonReader& g, int links, std::string_view node, std::string_view holder) {
     const JsonReader topology = g.at("topology");
     const std::string name = topology.as_string();
     if (name == "pipeline" || name == "ring") {
-        if (links < 3) throw topology.error(fmt::format("a {} uses links 1 and 2: the part has {}", name, links));
+        if (links < 3) throw topology.error(fmt::format("a {} uses links 1 and 2: {} has {}", name, holder, links));
         return chain(static_cast<std::size_t>(count(g, "nodes", name == "ring" ? 3 : 1)), name == "ring");
     }
     if (name == "ladder" || name == "mesh" || name == "torus") {
-        if (links < 4) throw topology.error(fmt::format("a {} uses links 0 to 3: the part has {}", name, links));
+        if (links < 4) throw topology.error(fmt::format("a {} uses links 0 to 3: {} has {}", name, holder, links));
         if (name == "ladder") return ladder(check_total(g.at("rungs"), 2 * count(g, "rungs", 1)) / 2);
         const long long least = name == "torus" ? 3 : 1;  // a 2-wide torus would wire one pair twice
         const long long rows = count(g, "rows", least), columns = count(g, "columns", least);
@@ -109,21 +100,23 @@ Shape read_shape(const JsonReader& g, int links) {
         const JsonReader d = g.at("dimension");
         const long long dimension = d.as_integer(0, 12);
         if (dimension > links)
-            throw d.error(fmt::format("a hypercube of dimension {} needs {} links per transputer, the part has {}",
-                                      dimension, dimension, links));
+            throw d.error(fmt::format("a hypercube of dimension {} needs {} links per {}, {} has {}",
+                                      dimension, dimension, node, holder, links));
         return hypercube(static_cast<int>(dimension));
     }
     if (name == "tree") {
         const JsonReader a = g.at("arity");
         const long long arity = a.as_integer(1, 16);
         if (arity > links - 1)
-            throw a.error(fmt::format("a tree of arity {} needs {} links per transputer (one to the parent), the part "
-                                      "has {}", arity, arity + 1, links));
+            throw a.error(fmt::format("a tree of arity {} needs {} links per {} (one to the parent), {} has {}",
+                                      arity, arity + 1, node, holder, links));
         return tree(static_cast<std::size_t>(count(g, "nodes", 1)), static_cast<std::size_t>(arity));
     }
     throw topology.error(fmt::format("unknown topology \"{}\" (expected pipeline, ring, ladder, mesh, torus, hypercube "
                                      "or tree)", name));
 }
+
+namespace {
 
 // The host adapter on the node's lowest-numbered link the topology leaves free.
 void place_host(Board& board, const JsonReader& g, const std::vector<std::vector<bool>>& used) {
@@ -159,7 +152,7 @@ Board read_generated_board(const JsonReader& g) {
     board.part = g.string("part");
     board.links_per_transputer = static_cast<int>(g.at("links").as_integer(1, 16));
     const long long memory = g.at("memory_kib").as_integer(1, 1LL << 32);
-    const Shape shape = read_shape(g, board.links_per_transputer);
+    const Shape shape = read_shape(g, board.links_per_transputer, "transputer", "the part");
     board.name = g.string("topology");
     board.transputers.reserve(shape.nodes);
     for (std::size_t i = 0; i < shape.nodes; ++i) board.transputers.push_back({fmt::format("T{}", i), memory});

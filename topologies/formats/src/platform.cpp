@@ -7,6 +7,7 @@
 
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/generated_board.hpp"
+#include "tsim/formats/generated_boards.hpp"
 #include "tsim/formats/link_parameters.hpp"
 #include "tsim/formats/link_usage.hpp"
 
@@ -248,6 +249,16 @@ void read_link_speeds(const JsonReader& speeds, Platform& platform, const Resolv
     }
 }
 
+// The cables of a generated network of boards, checked like a platform's own cables.
+void add_generated_cables(const GeneratedBoards& generated, Platform& platform, const Resolver& res, LinkUsage& usage) {
+    for (const GeneratedCable& c : generated.cables) {
+        usage.take(res.qualify(c.from_node, c.from), c.from_where, "cable");
+        usage.take(res.qualify(c.to_node, c.to), c.to_where, "cable");
+        platform.connections.push_back(Connection{ConnectionKind::cable, res.board_port(c.from_node, c.from),
+                                                  res.board_port(c.to_node, c.to), *platform.link_speed, c.from_where});
+    }
+}
+
 }  // namespace
 
 Platform read_platform(const JsonReader& r, const std::vector<std::string>& board_dirs, const sim::LinkParameters& link) {
@@ -261,7 +272,12 @@ Platform read_platform(const JsonReader& r, const std::vector<std::string>& boar
 
     Resolver res{platform, {}};
     const auto generate = r.find("generate");
-    if (generate) {
+    std::optional<GeneratedBoards> boards;  // a generated network of boards (generated_boards.hpp)
+    if (generate && generates_boards(*generate)) {
+        const auto load = [&](const JsonReader& b) { return b.is_object() ? read_board(b) : load_named_board(b, board_dirs); };
+        boards = read_generated_boards(*generate, load);
+        for (const auto& instance : boards->instances) add_board(platform, res, instance, boards->board);
+    } else if (generate) {
         add_board(platform, res, "g", read_generated_board(*generate));
     } else {
         read_boards(r, platform, res, board_dirs);
@@ -269,7 +285,11 @@ Platform read_platform(const JsonReader& r, const std::vector<std::string>& boar
     platform.link_speed = read_link_speed(r.at("link_speed_mbit_s"), link);
     LinkUsage usage;
     add_board_wiring(platform, res, usage);
-    if (generate) {
+    if (boards) {  // the same order as a platform that lists the boards and cables
+        add_generated_cables(*boards, platform, res, usage);
+        read_crossbars(r, platform, res);
+        connect_host(platform, res, boards->host);
+    } else if (generate) {
         platform.crossbar_where = platform.where;  // no C004 on a generated platform
         connect_host(platform, res, platform.boards.front().board.host ? std::optional<std::size_t>(0) : std::nullopt);
     } else {

@@ -5,7 +5,8 @@
 // "INSTANCE.TRANSPUTER", e.g. "a.T3") and of point-to-point connections between link ends; the
 // host, when there is one, is one more node after the processors. A platform may instead be
 // generated ("generate": a pipeline, ring, ladder, mesh, torus, hypercube or tree of transputers,
-// generated_board.hpp): one board instance "g" of that topology.
+// generated_board.hpp): one board instance "g" of that topology; or, with a "board", copies of
+// that board a, b, c, ... cabled along the topology (generated_boards.hpp).
 #include <cstddef>
 #include <optional>
 #include <string>

@@ -1,0 +1,1 @@
+$ tsim validate configs/boards/fast9x3.json
