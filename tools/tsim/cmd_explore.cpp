@@ -20,6 +20,7 @@
 #include "output_file.hpp"
 #include "progress_bar.hpp"
 #include "tsim/explore/candidate_files.hpp"
+#include "tsim/explore/records.hpp"
 #include "tsim/explore/search.hpp"
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/robot_json.hpp"
@@ -44,6 +45,8 @@ struct ExploreOptions {
     unsigned jobs = 1;
     std::string out;
     std::string format = "table";
+    std::string shard = "1/1";
+    std::vector<std::string> settings;  // --set KEY=VALUE, as tsim run's
 };
 
 std::string us(sim::Picoseconds p) { return fmt::format("{:.2f}", static_cast<double>(p.count()) / 1e6); }
@@ -166,23 +169,69 @@ std::string report_table(const Report& rep) {
     return out;
 }
 
+// --out DIR made now: the records of the candidates go there as they are simulated.
+void make_out_dir(const std::string& dir) {
+    std::error_code ec;
+    fs::create_directory(dir, ec);
+    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
+}
+
+nlohmann::json edited_document(const ExploreOptions& o, const std::string& file) {
+    nlohmann::json document = load_json_file(file);
+    for (const auto& s : o.settings) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos) throw InputError("--set", s, "expected KEY=VALUE");
+        apply_setting(document, std::string_view(s).substr(0, eq), std::string_view(s).substr(eq + 1));
+    }
+    return document;
+}
+
+// A shard that stopped for want of the other shards' results: what it did, on one line.
+int report_stopped_shard(const ExploreOptions& o, const CandidateRecords& records, std::size_t simulated) {
+    if (o.format == "json") {
+        const Json j = {{"shard", o.shard}, {"complete", false}, {"simulated", simulated}, {"recorded", records.size()},
+                        {"records", records.own_file()}};
+        std::fputs((j.dump() + "\n").c_str(), stdout);
+        return exit_ok;
+    }
+    std::printf("%s\n", fmt::format("shard {}: simulated {} candidates, {} recorded in {}; stopped: the next round needs "
+                                    "candidates of other shards not recorded yet (rerun when they are, or without --shard)",
+                                    o.shard, simulated, records.size(), o.out)
+                            .c_str());
+    return exit_ok;
+}
+
 int explore(const ExploreOptions& o) {
     const Objective objective = parse_objective(o.objective);
     const Feeding feeding = feeding_option(o.feeding);
     if (o.budget == 0) throw InputError("--budget", "0", "must be at least 1 (the candidates simulated)");
+    const Shard shard = parse_shard(o.shard);
+    if (!shard.whole() && o.out.empty()) throw InputError("--shard", o.shard, "needs --out DIR, where the shards keep their results");
     if (!o.out.empty()) check_out_dir(o.out);
     const std::string file = locate("", o.experiment);
-    const auto document = load_json_file(file);
+    const auto document = edited_document(o, file);
     const Experiment e = read_experiment(document, file);
     const VariantSpec& v = chosen_variant(e, o.variant);
     const dynamics::Robot robot = load_robot(e.robot_path);
     const HardwareSet hardware = load_hardware(e);
     const std::size_t samples = o.samples == 0 ? e.samples : o.samples;
     const SearchLimits limits{objective, o.budget, o.seed};
+    std::unique_ptr<CandidateRecords> records;
+    const auto space = design_space(v.variant, robot.joints(), v.platform.processors.size());
+    std::size_t simulated = 0;
+    RoundEvaluator evaluator;
+    if (!o.out.empty()) {
+        make_out_dir(o.out);
+        const RecordSettings settings{o.experiment, document_fingerprint(document.dump()), o.variant, o.objective, o.feeding,
+                                      o.budget, o.seed, samples};
+        records = std::make_unique<CandidateRecords>(o.out, settings, shard, space);
+        evaluator = records_evaluator(*records, shard, 2 * std::size_t{o.jobs}, simulated);
+    }
     ProgressBar bar(::isatty(STDERR_FILENO) != 0);
-    const SearchResult result =
-        search({e, v, robot, hardware, samples, feeding, o.jobs}, limits, [&bar](std::size_t d, std::size_t n) { bar.update(d, n); });
+    const SearchResult result = search({e, v, robot, hardware, samples, feeding, o.jobs}, limits,
+                                       [&bar](std::size_t d, std::size_t n) { bar.update(d, n); }, evaluator);
     bar.finish();
+    if (!result.complete) return report_stopped_shard(o, *records, simulated);
     if (result.front.empty())
         throw SimulatedDeadlock(fmt::format("{}: every candidate of the {} variant that was simulated deadlocked", file, o.variant));
     Report rep{e, v, o, limits, result, ""};
@@ -209,7 +258,9 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
         "Pareto front of processors against the objective (*), and the best; --out DIR writes the best as\n"
         "DIR/platform.json, DIR/mapping.json and DIR/experiment.json, which `tsim run DIR/experiment.json` runs\n"
-        "with exactly the period found. Not searched yet: task order and priority on a shared processor, other\n"
+        "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
+        "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
+        "splits the candidates between runs sharing DIR. Not searched yet: task order and priority on a shared processor, other\n"
         "crossbar settings than the greedy's, the number of boards (topologies/README.md, \"Design-space exploration\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
@@ -224,6 +275,11 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--jobs", o->jobs, "threads; the output is the same whatever the number")->check(CLI::Range(1, 256));
     cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder (made if missing)");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
+    cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), as tsim run's,\n"
+                                          "e.g. variants.1.platform=fast9x3 (the prediction entry of the default job on three boards)");
+    cmd->add_option("--shard", o->shard, "k/n: simulate only the candidates whose index i in the design space has i % n == k - 1,\n"
+                                         "keeping them in --out DIR; a shard stops at the first round that needs another's results\n"
+                                         "(topologies/README.md, \"Resuming and sharding\")");
     cmd->callback([&runner, o] { runner = [o] { return explore(*o); }; });
 }
 

@@ -70,15 +70,25 @@ private:
     std::vector<std::pair<std::size_t, Evaluated>> evaluated_;
 };
 
-std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::vector<Candidate>& space, const SearchLimits& limits) {
+std::optional<std::vector<Evaluated>> simulate(const EvaluationSetting& setting, const std::vector<Candidate>& space,
+                                               const std::vector<std::size_t>& round) {
+    std::vector<Candidate> candidates;
+    for (const std::size_t k : round) candidates.push_back(space[k]);
+    return evaluate(setting, candidates);
+}
+
+std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::vector<Candidate>& space, const SearchLimits& limits,
+                                 const RoundEvaluator& evaluator, bool& complete) {
     LocalSearch state(space, limits);
     while (state.count() < limits.budget) {
         const auto round = state.next_round(limits.budget - state.count());
         if (round.empty()) break;
-        std::vector<Candidate> candidates;
-        for (const std::size_t k : round) candidates.push_back(space[k]);
-        auto results = evaluate(setting, candidates);
-        for (std::size_t i = 0; i < round.size(); ++i) state.record(round[i], std::move(results[i]));
+        auto results = evaluator(setting, space, round);
+        if (!results) {
+            complete = false;
+            break;
+        }
+        for (std::size_t i = 0; i < round.size(); ++i) state.record(round[i], std::move((*results)[i]));
     }
     return state.in_space_order();
 }
@@ -86,7 +96,7 @@ std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::ve
 }  // namespace
 
 SearchResult search(const EvaluationSetting& given, const SearchLimits& limits,
-                    const std::function<void(std::size_t done, std::size_t total)>& progress) {
+                    const std::function<void(std::size_t done, std::size_t total)>& progress, const RoundEvaluator& given_evaluator) {
     const auto space = design_space(given.base.variant, given.robot.joints(), given.base.platform.processors.size());
     SearchResult out;
     out.space = space.size();
@@ -95,7 +105,17 @@ SearchResult search(const EvaluationSetting& given, const SearchLimits& limits,
     std::size_t done = 0;
     EvaluationSetting setting = given;
     if (progress) setting.done_one = [&] { progress(++done, total); };
-    out.evaluated = out.exhaustive ? evaluate(setting, space) : heuristic(setting, space, limits);
+    const RoundEvaluator evaluator = given_evaluator ? given_evaluator : RoundEvaluator(simulate);
+    if (out.exhaustive) {
+        std::vector<std::size_t> all(space.size());
+        for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+        auto results = evaluator(setting, space, all);
+        out.complete = results.has_value();
+        if (results) out.evaluated = std::move(*results);
+    } else {
+        out.evaluated = heuristic(setting, space, limits, evaluator, out.complete);
+    }
+    if (!out.complete) return out;
     out.front = pareto_front(out.evaluated, limits.objective);
     bool any = false;
     for (const auto& e : out.evaluated)

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,12 +38,22 @@ struct SearchResult {
     // The smallest lower bound on the period among the candidates that ran (period_bound.hpp): no
     // evaluated candidate can run faster. Zero when none ran.
     sim::Picoseconds bound;
+    // False when a round could not be completed (a shard without the other shards' results,
+    // records.hpp): then `evaluated` holds the rounds before it only, and no front is taken.
+    bool complete = true;
 };
+
+// How a round's candidates (their indices in `space`) get their results: by default simulated
+// with evaluate(); with --out, taken from the records where they are (records.hpp). Nothing when
+// the round cannot be completed here; the search then stops, incomplete.
+using RoundEvaluator = std::function<std::optional<std::vector<Evaluated>>(
+    const EvaluationSetting& setting, const std::vector<Candidate>& space, const std::vector<std::size_t>& round)>;
 
 // `progress`, if given, is called after each candidate simulated with how many have been and
 // how many will be (the space, or the budget when smaller).
 SearchResult search(const EvaluationSetting& setting, const SearchLimits& limits,
-                    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+                    const std::function<void(std::size_t done, std::size_t total)>& progress = {},
+                    const RoundEvaluator& evaluator = {});
 
 // One sentence: the method and why ("exhaustive: the 24 candidates are within the budget of 200").
 std::string method_sentence(const SearchResult& result, const SearchLimits& limits);

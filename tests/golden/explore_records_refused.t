@@ -1,0 +1,1 @@
+$ d=$(mktemp -d) && trap 'rm -rf "$d"' EXIT && cd "$d" && tsim explore configs/experiments/fast9_puma560.json --budget 12 --out best > /dev/null && tsim explore configs/experiments/fast9_puma560.json --budget 13 --out best

@@ -1,0 +1,227 @@
+#include "tsim/explore/records.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "tsim/formats/input_error.hpp"
+
+namespace tsim::topologies {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+constexpr const char* records_stem = "explore-records";
+
+std::string file_name(Shard shard) {
+    return shard.whole() ? fmt::format("{}.jsonl", records_stem) : fmt::format("{}.shard-{}-of-{}.jsonl", records_stem, shard.k, shard.n);
+}
+
+Json settings_json(const RecordSettings& s, Shard shard) {
+    return {{"tsim_explore_records", 1}, {"experiment", s.experiment}, {"fingerprint", fmt::format("{:016x}", s.fingerprint)},
+            {"variant", s.variant}, {"objective", s.objective}, {"feeding", s.feeding}, {"budget", s.budget},
+            {"seed", s.seed}, {"samples", s.samples}, {"shard", fmt::format("{}/{}", shard.k, shard.n)}};
+}
+
+// The settings line of a file against this run's: the first that differs, as the option to change.
+void check_settings(const std::string& path, const Json& line, const RecordSettings& s, Shard shard) {
+    const Json want = settings_json(s, shard);
+    const auto option = [](const std::string& key) {
+        return key == "experiment" ? std::string("EXPERIMENT") : key == "fingerprint" ? std::string("the experiment (after --set)") : "--" + key;
+    };
+    for (const auto& [key, value] : want.items()) {
+        if (key == "shard") continue;  // any shard's results are this search's
+        if (!line.contains(key)) throw InputError(path, "line 1", fmt::format("not a tsim explore records file (no \"{}\")", key));
+        if (line[key] != value)
+            throw InputError(path, "line 1", fmt::format("recorded with {} {}, this run has {}: rerun with the same settings, or use "
+                                                         "another --out folder", option(key), line[key].dump(), value.dump()));
+    }
+}
+
+Json record_json(std::size_t index, const Evaluated& e) {
+    Json j = {{"index", index}, {"processors", e.candidate.processors}, {"start", e.candidate.start},
+              {"buffering", std::string(to_string(e.candidate.buffering))}};
+    if (!e.run) {
+        j["deadlock"] = true;
+        return j;
+    }
+    // What the explore output and the search use of a run (cmd_explore.cpp, search.cpp), times as
+    // integer picoseconds so that they read back exactly.
+    const VariantRun& r = *e.run;
+    j["run"] = {{"processors", r.processors}, {"period_ps", r.period.count()}, {"latency_ps", r.latency.count()},
+                {"formula_ps", r.formula.count()}, {"bound_ps", r.bound.count()}, {"c004_connections", r.c004_connections}};
+    return j;
+}
+
+Evaluated record_of(const std::string& path, std::size_t line_number, const Json& j, const std::vector<Candidate>& space,
+                    std::size_t& index) {
+    const std::string where = fmt::format("line {}", line_number);
+    try {
+        index = j.at("index").get<std::size_t>();
+        if (index >= space.size()) throw InputError(path, where, fmt::format("candidate {} is not in the design space of {}", index, space.size()));
+        const Candidate& c = space[index];
+        if (j.at("processors").get<std::size_t>() != c.processors || j.at("start").get<std::size_t>() != c.start ||
+            j.at("buffering").get<std::string>() != to_string(c.buffering))
+            throw InputError(path, where, fmt::format("candidate {} is not the design space's candidate {} (another version of tsim?)", index, index));
+        Evaluated e{c, std::nullopt};
+        if (j.value("deadlock", false)) return e;
+        const Json& r = j.at("run");
+        VariantRun run;
+        run.buffering = c.buffering;
+        run.processors = r.at("processors").get<std::size_t>();
+        run.period = sim::Picoseconds(r.at("period_ps").get<std::int64_t>());
+        run.latency = sim::Picoseconds(r.at("latency_ps").get<std::int64_t>());
+        run.formula = sim::Picoseconds(r.at("formula_ps").get<std::int64_t>());
+        run.bound = sim::Picoseconds(r.at("bound_ps").get<std::int64_t>());
+        run.c004_connections = r.at("c004_connections").get<std::vector<std::string>>();
+        e.run = std::move(run);
+        return e;
+    } catch (const nlohmann::json::exception& x) {
+        throw InputError(path, where, fmt::format("not a candidate record: {}", x.what()));
+    }
+}
+
+void write_all(int fd, const std::string& path, const std::string& text) {
+    for (std::size_t written = 0; written < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw InputError(path, "", std::string("cannot append to the records: ") + std::strerror(errno));
+        written += static_cast<std::size_t>(n);
+    }
+}
+
+}  // namespace
+
+std::uint64_t document_fingerprint(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bits
+    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+    return h;
+}
+
+CandidateRecords::CandidateRecords(std::string dir, RecordSettings settings, Shard shard, const std::vector<Candidate>& space)
+    : dir_(std::move(dir)), settings_(std::move(settings)), shard_(shard), space_(space),
+      own_((fs::path(dir_) / file_name(shard)).string()) {
+    read_file(own_, true);
+    reload();
+}
+
+CandidateRecords::~CandidateRecords() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+void CandidateRecords::reload() {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir_, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(records_stem, 0) == 0 && entry.path().extension() == ".jsonl" && name != file_name(shard_))
+            files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());  // the same order on every file system
+    for (const auto& f : files) read_file(f, false);
+}
+
+// Complete lines only: a last line without its line break is a write cut short (ours: dropped
+// before appending; another shard's: perhaps still being written).
+void CandidateRecords::read_file(const std::string& path, bool own) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return;
+    std::string line;
+    std::size_t number = 0;
+    std::uint64_t complete = 0;
+    while (std::getline(in, line)) {
+        if (in.eof()) {  // no '\n' after it
+            if (own) own_partial_ = true;
+            break;
+        }
+        ++number;
+        Json j;
+        try {
+            j = Json::parse(line);
+        } catch (const nlohmann::json::exception&) {
+            throw InputError(path, fmt::format("line {}", number), "not JSON: not a tsim explore records file, or damaged");
+        }
+        if (number == 1) {
+            check_settings(path, j, settings_, shard_);
+        } else {
+            std::size_t index = 0;
+            Evaluated e = record_of(path, number, j, space_, index);
+            known_.emplace(index, std::move(e));
+        }
+        complete += line.size() + 1;
+    }
+    if (own) {
+        own_exists_ = number > 0;
+        own_complete_bytes_ = complete;
+    }
+}
+
+const Evaluated* CandidateRecords::find(std::size_t index) const {
+    const auto it = known_.find(index);
+    return it == known_.end() ? nullptr : &it->second;
+}
+
+void CandidateRecords::append(const std::vector<std::pair<std::size_t, Evaluated>>& results) {
+    std::string text;
+    for (const auto& [index, e] : results) text += record_json(index, e).dump() + "\n";
+    if (!own_exists_) {  // the settings line and the first batch, whole, through a rename
+        const std::string temporary = own_ + ".tmp." + std::to_string(::getpid());  // never another process's
+        {
+            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+            out << settings_json(settings_, shard_).dump() << "\n" << text;
+            if (!out.flush()) throw InputError(own_, "", "cannot write the records");
+        }
+        std::error_code ec;
+        fs::rename(temporary, own_, ec);
+        if (ec) throw InputError(own_, "", "cannot write the records: " + ec.message());
+        own_exists_ = true;
+    } else {
+        if (fd_ < 0) {
+            if (own_partial_) fs::resize_file(own_, own_complete_bytes_);
+            fd_ = ::open(own_.c_str(), O_WRONLY | O_APPEND);
+            if (fd_ < 0) throw InputError(own_, "", std::string("cannot append to the records: ") + std::strerror(errno));
+        }
+        write_all(fd_, own_, text);
+    }
+    for (const auto& [index, e] : results) known_.emplace(index, e);
+}
+
+RoundEvaluator records_evaluator(CandidateRecords& records, Shard shard, std::size_t batch, std::size_t& simulated) {
+    return [&records, shard, batch = std::max<std::size_t>(1, batch), &simulated](
+               const EvaluationSetting& setting, const std::vector<Candidate>& space,
+               const std::vector<std::size_t>& round) -> std::optional<std::vector<Evaluated>> {
+        std::vector<std::size_t> mine;
+        for (const std::size_t k : round)
+            if (!records.find(k) && shard.covers(k)) mine.push_back(k);
+        for (std::size_t from = 0; from < mine.size(); from += batch) {
+            const std::size_t to = std::min(mine.size(), from + batch);
+            std::vector<Candidate> candidates;
+            for (std::size_t i = from; i < to; ++i) candidates.push_back(space[mine[i]]);
+            auto results = evaluate(setting, candidates);
+            std::vector<std::pair<std::size_t, Evaluated>> batch_results;
+            for (std::size_t i = from; i < to; ++i) batch_results.emplace_back(mine[i], std::move(results[i - from]));
+            records.append(batch_results);
+            simulated += to - from;
+        }
+        const auto missing = [&] {
+            return std::any_of(round.begin(), round.end(), [&](std::size_t k) { return records.find(k) == nullptr; });
+        };
+        if (missing()) records.reload();
+        if (missing()) return std::nullopt;
+        std::vector<Evaluated> out;
+        for (const std::size_t k : round) out.push_back(*records.find(k));
+        return out;
+    };
+}
+
+}  // namespace tsim::topologies
