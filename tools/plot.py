@@ -9,6 +9,10 @@
   plot.py host TABLE.csv --out FIG       sample period against the PC's I/O time per byte (status polls
                                          + data access, times the ISA cycle), per variant and host
                                          message cost (configs/sweeps/host_interface.json)
+  plot.py fronts EXPERIMENT --out FIG    Pareto fronts of period against processors found by
+                                         `tsim explore` for one variant on one, two and three Fast9
+                                         boards (--boards), host fed and free running (runs tsim:
+                                         --tsim PATH, --budget, --jobs)
   plot.py gantt TRACE.json --out FIG     a Gantt chart of one run (tsim run --trace): each CPU and
                                          each link's outgoing wire [--processes: every process too]
                                          [--from S --to S: a window of simulated time, in seconds]
@@ -20,13 +24,17 @@ import argparse
 import csv
 import json
 import math
+import shutil
+import subprocess
 import sys
+import time
 from collections import defaultdict
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 VARIANT_STYLE = {"sequential": ("tab:gray", "o"), "prediction": ("tab:blue", "s"), "modified": ("tab:orange", "^")}
 
@@ -281,6 +289,63 @@ def plot_gantt(args):
     save(fig, args.out)
 
 
+# Per number of boards: colour, marker, line width and style, and the x offset of its dots, so
+# that fronts which coincide (more boards often find the same points) stay visible.
+BOARD_STYLE = {1: ("tab:orange", "^", 6.0, "-", -0.2), 2: ("tab:blue", "s", 3.0, "-", 0.0), 3: ("tab:green", "o", 1.2, "--", 0.2)}
+
+
+def variant_entry(experiment, variant):
+    """The index of `variant` in the experiment's "variants" (a name or {"variant": name, ...})."""
+    with open(experiment) as f:
+        variants = json.load(f)["variants"]
+    for k, v in enumerate(variants):
+        if (v if isinstance(v, str) else v.get("variant")) == variant:
+            return k
+    sys.exit(f"plot.py: {experiment}: no {variant} variant")
+
+
+def explore_json(args, boards, feeding, entry):
+    """One `tsim explore --format json` of the variant on fast9xN (its entry's platform set with --set)."""
+    command = [args.tsim, "explore", args.experiment, "--variant", args.variant, "--feeding", feeding,
+               "--budget", str(args.budget), "--jobs", str(args.jobs), "--format", "json",
+               "--set", f"variants.{entry}.platform=fast9x{boards}"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"plot.py: {' '.join(command)}: {done.stderr.strip()}")
+    return json.loads(done.stdout)
+
+
+def plot_fronts(args):
+    """Period against processors: every candidate explore simulated (dots) and its Pareto front (steps)."""
+    if shutil.which(args.tsim) is None:
+        sys.exit(f"plot.py: no tsim program {args.tsim!r} (give --tsim build/tools/tsim/tsim)")
+    entry = variant_entry(args.experiment, args.variant)
+    began = time.monotonic()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=False)
+    for ax, feeding in zip(axes, ("host_fed", "free_running")):
+        for boards in args.boards:
+            found = explore_json(args, boards, feeding, entry)
+            color, marker, width, style, shift = BOARD_STYLE.get(boards, ("tab:gray", "D", 1.0, ":", 0.0))
+            ran = [c for c in found["candidates"] if not c.get("deadlock")]
+            ax.scatter([c["processors"] + shift for c in ran], [c["period_s"] * 1e6 for c in ran], s=7, color=color,
+                       alpha=0.3, lw=0)
+            front = found["front"]
+            label = (f"{boards} board{'s' if boards > 1 else ''} ({found['platform']}): {found['method']}, "
+                     f"{found['evaluated']} runs; best {front[-1]['period_s'] * 1e6:.1f} us")
+            ax.step([p["processors"] for p in front], [p["period_s"] * 1e6 for p in front], where="post",
+                    color=color, marker=marker, lw=width, ls=style, ms=3 + width, alpha=0.8, label=label)
+        ax.set(xlabel="processors running F and B tasks", ylabel="period per sample (us)",
+               title=f"{found['experiment']}, {args.variant} version, {feeding.replace('_', ' ')}")
+        ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.ScalarFormatter())
+        ax.set_xticks(range(1, 13))
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    save(fig, args.out)
+    print(f"{len(axes) * len(args.boards)} explore runs and the figure took {time.monotonic() - began:.1f} s")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -291,6 +356,15 @@ def main():
         if name == "error":
             p.add_argument("--metric", default="tau_error_rms_rel", choices=sorted(LABEL))
         p.set_defaults(fn=fn)
+    p = sub.add_parser("fronts")
+    p.add_argument("experiment")
+    p.add_argument("--out", required=True)
+    p.add_argument("--variant", default="prediction")
+    p.add_argument("--boards", type=int, nargs="+", default=[1, 2, 3], help="Fast9 boards: platform fast9xN")
+    p.add_argument("--budget", type=int, default=600, help="explore's --budget (600: every candidate on up to 3 boards)")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--tsim", default="tsim", help="the tsim program (default: tsim on PATH)")
+    p.set_defaults(fn=plot_fronts)
     p = sub.add_parser("gantt")
     p.add_argument("trace")
     p.add_argument("--out", required=True)

@@ -34,3 +34,16 @@ tsim_add_test(test_explore_command
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_explore_command PRIVATE TSIM_BINARY="$<TARGET_FILE:tsim>")
 add_dependencies(test_explore_command tsim)
+
+# tsim explore --out DIR: resuming from the candidates' records, settings checked, shards merged.
+tsim_add_test(test_explore_records
+  SOURCES explore_records_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_explore_records PRIVATE TSIM_BINARY="$<TARGET_FILE:tsim>")
+add_dependencies(test_explore_records tsim)
+
+# A generated network of boards runs as the hand-written platform it generates.
+tsim_add_test(test_generated_boards_run
+  SOURCES generated_boards_run_test.cpp)
+target_compile_definitions(test_generated_boards_run PRIVATE TSIM_BINARY="$<TARGET_FILE:tsim>")
+add_dependencies(test_generated_boards_run tsim)
