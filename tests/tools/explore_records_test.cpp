@@ -131,7 +131,11 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
     };
     for (const auto& [more, message] : cases) {
         auto args = with(heuristic_args, {"--out", dir});
-        args.insert(args.end(), more.begin(), more.end());
+        const auto given = std::find(args.begin(), args.end(), more[0]);
+        if (given != args.end())
+            *(given + 1) = more[1];  // --budget and --seed: the other value
+        else
+            args.insert(args.end(), more.begin(), more.end());
         const auto o = tsim::test::run_tsim(args, s.dir);
         INFO(o.stderr_text);
         CHECK(o.code == 2);

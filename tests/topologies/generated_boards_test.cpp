@@ -105,7 +105,8 @@ TEST_CASE("generated networks of boards are cabled through the ports as the topo
 
 TEST_CASE("C004 settings of a generated network of boards name its instances", "[platform][generate][boards]") {
     const Platform p = of_boards({{"topology", "pipeline"}, {"board", "fast9"}, {"nodes", 2}},
-                                 {{"c004", {{{"board", "b"}, {"connect", {{"T0.3", "T2.0"}}}}}}});
+                                 {{"c004", nlohmann::json::array({{{"board", "b"},
+                                                                  {"connect", nlohmann::json::array({nlohmann::json::array({"T0.3", "T2.0"})})}}})}});
     CHECK(!p.crossbars_auto);
     std::size_t crossbar = 0;
     for (const auto& c : p.connections)

@@ -3,7 +3,9 @@
 // single- and double-buffered, the C004s configured for each), every candidate it takes
 // simulated, within a budget of runs (exhaustive when the space is within it, a seeded local
 // search beyond: search.hpp); prints the candidates, the Pareto front of processors against the
-// objective and the best, and with --out writes the best as files `tsim run` reproduces. A
+// objective and the best, and with --out writes the best as files `tsim run` reproduces and keeps
+// every candidate simulated in DIR's records (records.hpp: a rerun resumes from them, --shard k/n
+// splits the candidates between runs sharing DIR). --set edits the experiment as tsim run's. A
 // progress bar goes to stderr when it is a terminal.
 #include <unistd.h>
 
