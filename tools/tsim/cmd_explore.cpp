@@ -262,7 +262,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "DIR/platform.json, DIR/mapping.json and DIR/experiment.json, which `tsim run DIR/experiment.json` runs\n"
         "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
-        "splits the candidates between runs sharing DIR. Not searched yet: task order and priority on a shared processor, other\n"
+        "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
+        "Not searched yet: task order and priority on a shared processor, other\n"
         "crossbar settings than the greedy's, the number of boards (topologies/README.md, \"Design-space exploration\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
@@ -275,7 +276,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--seed", o->seed, "seed of the heuristic's picks (default 1; used only when the space exceeds the budget)");
     cmd->add_option("--samples", o->samples, "samples simulated per candidate (default: the experiment's)")->check(CLI::Range(4, 1000000));
     cmd->add_option("--jobs", o->jobs, "threads; the output is the same whatever the number")->check(CLI::Range(1, 256));
-    cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder (made if missing)");
+    cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder (made if missing),\n"
+                                     "and keep every candidate simulated in its records there (a rerun resumes from them)");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), as tsim run's,\n"
                                           "e.g. variants.1.platform=fast9x3 (the prediction entry of the default job on three boards)");
