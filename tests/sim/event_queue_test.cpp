@@ -46,3 +46,37 @@ TEST_CASE("the event queue pops by time and, at equal times, in push order", "[k
         }
     }
 }
+
+TEST_CASE("the event queue keeps that order while it switches between its sorted and heap layouts", "[kernel][event_queue]") {
+    // The queue's size swings between 2 and 3 times EventQueue::to_heap, so it crosses both
+    // thresholds many times, with pushes and pops interleaved near each.
+    std::mt19937_64 random(20261221);
+    EventQueue q;
+    std::vector<Pushed> pending;
+    std::uintptr_t next_id = 1;
+    std::int64_t now = 0;
+    bool growing = true, saw_heap = false, saw_sorted = false;
+    for (int step = 0; step < 50'000; ++step) {
+        if (pending.size() >= 3 * EventQueue::to_heap) growing = false;
+        if (pending.size() <= 2) growing = true;
+        const bool push = pending.empty() || random() % 10 < (growing ? 7u : 3u);
+        if (push) {
+            const std::int64_t at = now + static_cast<std::int64_t>(random() % 40);
+            q.push(Picoseconds{at}, Action{nullptr, reinterpret_cast<void*>(next_id)});
+            pending.push_back({at, next_id++});
+        } else {
+            const auto expected = std::min_element(pending.begin(), pending.end(),
+                                                   [](const Pushed& a, const Pushed& b) { return a.at < b.at; });
+            REQUIRE(q.top().at().count() == expected->at);
+            const EventQueue::Event e = q.pop();
+            REQUIRE(e.at().count() == expected->at);
+            REQUIRE(reinterpret_cast<std::uintptr_t>(e.action.context) == expected->id);
+            now = expected->at;
+            pending.erase(expected);
+        }
+        REQUIRE(q.size() == pending.size());
+        (q.is_heap() ? saw_heap : saw_sorted) = true;
+    }
+    CHECK(saw_heap);
+    CHECK(saw_sorted);
+}

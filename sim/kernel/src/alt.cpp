@@ -13,20 +13,28 @@ bool AltAwaiter::any_ready() const noexcept {
 bool AltAwaiter::enable() {
     if (any_ready()) return false;
     ProcessState& s = *state_.process;
-    reason_ = "alt(";
-    for (std::size_t i = 0; i < guards_.size(); ++i) {
-        guards_[i]->enable(state_);
-        reason_ += (i ? ", " : "") + guards_[i]->name();
-    }
+    for (ChannelCore* c : guards_) c->enable(state_);
     if (deadline_) {
         state_.timer = s.kernel->start_timer(*deadline_, Action::call<&AltAwaiter::on_timeout>(*this));
         state_.timer_armed = true;
-        reason_ += guards_.empty() ? "timer" : ", timer";
     }
-    reason_ += ")";
     state_.woken = false;
-    s.block_on(&reason_);
+    s.block_on(&AltAwaiter::describe, this);
     return true;
+}
+
+const std::string* AltAwaiter::describe(void* self) {
+    AltAwaiter& a = *static_cast<AltAwaiter*>(self);
+    if (a.reason_.empty()) {
+        a.reason_ = "alt(";
+        for (std::size_t i = 0; i < a.guards_.size(); ++i) {
+            if (i) a.reason_ += ", ";
+            a.guards_[i]->append_name(a.reason_);
+        }
+        if (a.deadline_) a.reason_ += a.guards_.empty() ? "timer" : ", timer";
+        a.reason_ += ")";
+    }
+    return &a.reason_;
 }
 
 void AltAwaiter::after_instruction() {

@@ -105,8 +105,8 @@ std::coroutine_handle<> Kernel::on_process_finished(ProcessState& s) noexcept {
 }
 
 void Kernel::record_wait_end(const ProcessState& s) {
-    if (recorder_ && s.waiting_on && now_ > s.blocked_since)
-        recorder_->record(s.track, Activity::wait, s.blocked_since, now_, *s.waiting_on);
+    if (!recorder_ || now_ <= s.blocked_since) return;
+    if (const std::string* reason = s.wait_reason()) recorder_->record(s.track, Activity::wait, s.blocked_since, now_, *reason);
 }
 
 RunResult Kernel::run(Picoseconds until) {
@@ -141,7 +141,10 @@ RunResult Kernel::run(Picoseconds until) {
     if (result.status != RunResult::Status::time_limit && live_count_ > 0) {
         result.status = RunResult::Status::deadlock;
         for (const ProcessState* p = live_head_; p; p = p->live_next)
-            result.blocked.push_back({p->name, p->waiting_on ? *p->waiting_on : std::string("(unknown)")});
+            {
+            const std::string* reason = p->wait_reason();
+            result.blocked.push_back({p->name, reason ? *reason : std::string("(unknown)")});
+        }
     }
     return result;
 }

@@ -5,9 +5,8 @@ namespace tsim::sim {
 void ParAwaiter::start() {
     ProcessState& parent = *group_.parent;
     group_.running = children_.size();
-    reason_ = "par (" + std::to_string(children_.size()) + " children)";
-    parent.block_on(&reason_);
-    std::string group_name = parent.cpu ? parent.cpu->name() : std::string("kernel");
+    parent.block_on(&ParAwaiter::describe, this);
+    const std::string_view group_name = parent.cpu ? std::string_view(parent.cpu->name()) : std::string_view("kernel");
     for (std::size_t i = 0; i < children_.size(); ++i) {
         Process::Handle h = children_[i].handle();
         ProcessState& c = h.promise();
@@ -25,6 +24,12 @@ void ParAwaiter::start() {
     } else {
         for (auto& child : children_) wake(child.handle().promise());
     }
+}
+
+const std::string* ParAwaiter::describe(void* self) {
+    ParAwaiter& p = *static_cast<ParAwaiter*>(self);
+    if (p.reason_.empty()) p.reason_ = "par (" + std::to_string(p.children_.size()) + " children)";
+    return &p.reason_;
 }
 
 }  // namespace tsim::sim

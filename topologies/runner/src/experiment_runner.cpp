@@ -80,8 +80,10 @@ public:
         if (result.status != sim::RunResult::Status::completed) throw deadlock(result);
         VariantRun r = measurement_->report(RunSetup{variant_, feeding_, placement_, task_account_, startup_}, result);
         r.recording = std::move(recording_);
+        r.transport_channels = transport_->channels();
         return r;
     }
+    const Placement& placement() const noexcept { return placement_; }
 
 private:
     using Logical = typename Transport<S>::Logical;
@@ -340,6 +342,17 @@ private:
     std::vector<std::uint32_t> task_account_;
 };
 
+// Simulates the variant and adds the lower bound of its placement (the run's own, not placed again).
+template <class S>
+VariantRun simulate(const Experiment& experiment, const VariantSpec& program, const dynamics::Robot& robot,
+                    const HardwareSet& hardware, std::size_t samples, Feeding feeding, bool record, sim::TimeWindow window) {
+    Simulation<S> simulation(experiment, program, robot, hardware, samples, feeding, record, window);
+    VariantRun r = simulation.run();
+    r.bound = period_bound(program.platform, simulation.placement(), program.mapping.buffering, r.components, hardware,
+                           scalar_bytes(experiment.precision));
+    return r;
+}
+
 }  // namespace
 
 VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant, const dynamics::Robot& robot,
@@ -350,12 +363,9 @@ VariantRun run_variant(const Experiment& experiment, const VariantSpec& variant,
     VariantSpec program = variant;
     program.platform = program_platform(variant.mapping, robot.joints(), variant.platform);
     VariantRun r = experiment.precision == Precision::single
-                       ? Simulation<float>(experiment, program, robot, hardware, samples, feeding, record, window).run()
-                       : Simulation<double>(experiment, program, robot, hardware, samples, feeding, record, window).run();
+                       ? simulate<float>(experiment, program, robot, hardware, samples, feeding, record, window)
+                       : simulate<double>(experiment, program, robot, hardware, samples, feeding, record, window);
     if (variant.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(program.platform);
-    const Placement placement = place_tasks(program.mapping, robot.joints(), program.platform, link_graph(program.platform));
-    r.bound = period_bound(program.platform, placement, program.mapping.buffering, r.components, hardware,
-                           scalar_bytes(experiment.precision));
     return r;
 }
 

@@ -3,9 +3,11 @@
 // simulated network. A message to a task on the same transputer is an internal channel; one to a
 // neighbour over a link used by nothing else a link channel; anything else goes through a
 // multiplexer on each link it crosses (a one-word header naming the channel, then the payload),
-// a demultiplexer at the other end and a buffer at the destination. Double buffering adds an
-// outbox at the sender; the wavefront's messages to the backward tasks wait in a queue. Every
-// process here runs at high priority: it only moves messages and blocks at once.
+// a demultiplexer at the other end and a buffer at the destination. A multiplexer has one input
+// channel per message it carries, held as one sim::ChannelArray keyed by the message's id, so
+// memory grows with the messages and the links, not with the hops of every route. Double
+// buffering adds an outbox at the sender; the wavefront's messages to the backward tasks wait in
+// a queue. Every process here runs at high priority: it only moves messages and blocks at once.
 #include <cstddef>
 #include <deque>
 #include <map>
@@ -23,6 +25,7 @@
 #include "tsim/formats/experiment.hpp"
 #include "tsim/kernel/alt.hpp"
 #include "tsim/kernel/channel.hpp"
+#include "tsim/kernel/channel_array.hpp"
 #include "tsim/kernel/signal.hpp"
 #include "tsim/kernel/task.hpp"
 #include "tsim/network/placement.hpp"
@@ -40,13 +43,12 @@ public:
         TaskMessage message;
         std::string name;
         std::size_t from_node = 0, to_node = 0;
-        Route route;
+        const Route* route = nullptr;  // the placement's (an empty one for a local message)
         enum class Mode { local, direct, routed } mode = Mode::local;
         std::size_t bytes = 0;
         std::size_t count = 0;  // messages sent: samples 0 .. count - 1 (sends())
-        std::unique_ptr<sim::Channel<Packet<S>>> local;             // local; routed: the source's feed
+        std::unique_ptr<sim::Channel<Packet<S>>> local;
         std::unique_ptr<sim::LinkChannel<Packet<S>>> direct;
-        std::vector<std::unique_ptr<sim::Channel<Packet<S>>>> feed; // routed: into hop h's multiplexer
         std::unique_ptr<sim::Channel<Packet<S>>> arrived;  // routed: demultiplexer -> destination buffer
         std::unique_ptr<sim::Channel<Packet<S>>> to_task;  // routed or latched: buffer -> task
         std::unique_ptr<sim::Signal> delivered;            // routed: the sender may continue
@@ -75,15 +77,20 @@ public:
     };
 
     // One direction of a link that multiplexes messages: a header channel and a payload channel
-    // per message size; the multiplexer on the sending node, the demultiplexer on the other.
+    // per message size; the multiplexer on the sending node, the demultiplexer on the other. The
+    // multiplexer's inputs are one channel per message routed through it ("F1->F2 hop 0"), the
+    // channels of `feed` keyed by the message's id: the message's sender writes the first hop's,
+    // the previous hop's demultiplexer the others'.
     struct Direction {
-        std::size_t from = 0, to = 0;
+        Direction(const Transport& t, std::size_t e, std::size_t f, std::string n)
+            : transport(t), edge(e), from(f), name(std::move(n)), feed(name + " inputs", &Transport::describe_feed, this) {}
+        const Transport& transport;
+        std::size_t edge = 0, from = 0, to = 0;
         int out_link = 0;
         std::string name;
         std::unique_ptr<sim::LinkChannel<Packet<S>>> header;
         std::map<std::size_t, std::unique_ptr<sim::LinkChannel<Packet<S>>>> payload;  // by bytes
-        std::vector<sim::Channel<Packet<S>>*> feeds;
-        std::vector<sim::ChannelCore*> guards;
+        sim::ChannelArray<Packet<S>> feed;
         std::size_t count = 0;
     };
 
@@ -113,6 +120,9 @@ public:
         return t - 1;
     }
     bool free_running() const { return setup_.feeding == Feeding::free_running; }
+    // Channels and link channels the transport made (a ChannelArray counts as one), for the
+    // invariant that they grow with the messages and links, not with the routes' hops.
+    std::size_t channels() const { return channels_; }
 
     Logical& channel(MessageKind kind, TaskId from, TaskId to) {
         for (auto& c : logical_)
@@ -194,11 +204,11 @@ private:
         c->name = channel_name(mr.message);
         c->from_node = setup_.placement.node_of_task[task_index(mr.message.from, setup_.joints)];
         c->to_node = setup_.placement.node_of_task[task_index(mr.message.to, setup_.joints)];
-        c->route = mr.route;
+        c->route = &mr.route;
         if (stays_local(mr.message.kind)) {
             if (mr.message.kind == MessageKind::host_to_forward) c->from_node = c->to_node;
             else c->to_node = c->from_node;
-            c->route = Route{};
+            c->route = &no_route_;
         }
         c->bytes = message_scalars(mr.message.kind) * setup_.scalar_bytes;
         for (std::size_t t = 0; t < setup_.samples; ++t) c->count += sends(*c, t) ? 1 : 0;
@@ -211,16 +221,18 @@ private:
         // How many messages use each direction of each edge.
         std::map<std::pair<std::size_t, std::size_t>, std::size_t> users;  // (edge, from node) -> logical channels
         for (const auto& c : logical_)
-            for (const auto& h : c->route.hops) ++users[{h.edge, h.from}];
+            for (const auto& h : c->route->hops) ++users[{h.edge, h.from}];
         for (auto& owned : logical_) {
             Logical& c = *owned;
-            if (c.route.hops.empty()) {
+            if (c.route->hops.empty()) {
                 c.mode = Logical::Mode::local;
                 c.local = std::make_unique<sim::Channel<Packet<S>>>(c.name, c.bytes);
-            } else if (c.route.hops.size() == 1 && users[{c.route.hops[0].edge, c.route.hops[0].from}] == 1) {
+                ++channels_;
+            } else if (c.route->hops.size() == 1 && users[{c.route->hops[0].edge, c.route->hops[0].from}] == 1) {
                 c.mode = Logical::Mode::direct;
-                const Hop& h = c.route.hops[0];
+                const Hop& h = c.route->hops[0];
                 c.direct = network_.channel<Packet<S>>(port(h.from, h.out_link), c.bytes, c.name);
+                ++channels_;
             } else {
                 build_routed(c);
             }
@@ -234,34 +246,54 @@ private:
 
     void build_routed(Logical& c) {
         c.mode = Logical::Mode::routed;
-        for (std::size_t h = 0; h < c.route.hops.size(); ++h) {
-            c.feed.push_back(std::make_unique<sim::Channel<Packet<S>>>(fmt::format("{} hop {}", c.name, h), c.bytes));
-            Direction& d = direction(c.route.hops[h]);
-            d.feeds.push_back(c.feed.back().get());
-            d.guards.push_back(c.feed.back().get());
+        for (const Hop& hop : c.route->hops) {
+            Direction& d = direction(hop);
+            d.feed.add_channel();
             d.count += c.count;
-            if (!d.payload.contains(c.bytes))
+            if (!d.payload.contains(c.bytes)) {
                 d.payload[c.bytes] = network_.channel<Packet<S>>(port(d.from, d.out_link), c.bytes, d.name + " data");
+                ++channels_;
+            }
         }
         c.arrived = std::make_unique<sim::Channel<Packet<S>>>(c.name + " arrived", c.bytes);
         c.delivered = std::make_unique<sim::Signal>(c.name + " delivered");
+        channels_ += 2;
+    }
+
+    // The multiplexer input of message c at hop h: "F1->F2 hop 0" (ChannelArray's describe).
+    static void describe_feed(const void* context, const std::size_t* key, std::string& out) {
+        const Direction& d = *static_cast<const Direction*>(context);
+        bool first = true;
+        for (const auto& c : d.transport.logical_) {
+            if (key && c->id != *key) continue;
+            for (std::size_t h = 0; h < c->route->hops.size(); ++h) {
+                if (c->route->hops[h].edge != d.edge || c->route->hops[h].from != d.from) continue;
+                out += fmt::format("{}{} hop {}", first ? "" : ", ", c->name, h);
+                first = false;
+            }
+        }
     }
 
     void build_buffers(Logical& c) {
         // Double buffering puts a buffer at both ends of every transfer between nodes; the host's
         // input has no CPU to free, so it keeps sending itself.
-        const bool buffered = double_buffered() && !c.route.hops.empty();
+        const bool buffered = double_buffered() && !c.route->hops.empty();
         c.queued = setup_.variant.variant == Variant::wavefront &&
                    (c.message.kind == MessageKind::forward_to_backward || c.message.kind == MessageKind::next_forward_to_backward);
         c.early = c.latched || buffered || c.queued;
         c.ack_on_arrival = c.latched && !double_buffered();
-        if (buffered && c.message.kind != MessageKind::host_to_forward)
+        if (buffered && c.message.kind != MessageKind::host_to_forward) {
             c.outbox = std::make_unique<sim::Channel<Packet<S>>>(c.name + " outbox", c.bytes);
-        if (c.early || c.mode == Logical::Mode::routed)
+            ++channels_;
+        }
+        if (c.early || c.mode == Logical::Mode::routed) {
             c.to_task = std::make_unique<sim::Channel<Packet<S>>>(c.name + " buffered", c.bytes);
+            ++channels_;
+        }
         if (c.queued) {
             c.request = std::make_unique<sim::Channel<Packet<S>>>(c.name + " request", setup_.word_bytes);
             c.from_queue = std::make_unique<sim::Channel<Packet<S>>>(c.name + " queued", c.bytes);
+            channels_ += 2;
         }
     }
 
@@ -269,12 +301,12 @@ private:
         const auto key = std::make_pair(h.edge, h.from);
         auto it = directions_.find(key);
         if (it != directions_.end()) return *it->second;
-        auto d = std::make_unique<Direction>();
-        d->from = h.from;
+        auto d = std::make_unique<Direction>(*this, h.edge, h.from,
+                                             fmt::format("{}.link{}", setup_.variant.platform.node_name(h.from), h.out_link));
         d->to = h.to;
         d->out_link = h.out_link;
-        d->name = fmt::format("{}.link{}", setup_.variant.platform.node_name(h.from), h.out_link);
         d->header = network_.channel<Packet<S>>(port(h.from, h.out_link), setup_.word_bytes, d->name + " header");
+        channels_ += 2;  // the header and the multiplexer's inputs
         return *directions_.emplace(key, std::move(d)).first->second;
     }
 
@@ -292,7 +324,7 @@ private:
             case Logical::Mode::local: co_await c.local->out(std::move(p)); break;
             case Logical::Mode::direct: co_await c.direct->out(std::move(p)); break;
             case Logical::Mode::routed:
-                co_await c.feed[0]->out(std::move(p));
+                co_await direction_at(c, 0).feed.out(c.id, std::move(p), c.bytes);
                 co_await c.delivered->wait();
                 c.delivered->reset();
                 break;
@@ -301,8 +333,8 @@ private:
 
     sim::Process multiplexer(Direction& d) {
         for (std::size_t k = 0; k < d.count; ++k) {
-            const std::size_t g = co_await sim::alt(std::span<sim::ChannelCore* const>(d.guards));
-            Packet<S> p = co_await d.feeds[g]->in();
+            co_await sim::alt(d.feed);
+            Packet<S> p = co_await d.feed.in(d.feed.lowest_ready());
             const std::size_t bytes = logical_[p.channel]->bytes;
             co_await d.header->out(p);
             co_await d.payload.at(bytes)->out(Packet<S>{});
@@ -314,11 +346,11 @@ private:
             Packet<S> p = co_await d.header->in();
             Logical& c = *logical_[p.channel];
             co_await d.payload.at(c.bytes)->in();
-            if (p.hop + 1 == c.route.hops.size()) {
+            if (p.hop + 1 == c.route->hops.size()) {
                 co_await c.arrived->out(p);
             } else {
                 ++p.hop;
-                co_await c.feed[p.hop]->out(p);
+                co_await direction_at(c, p.hop).feed.out(c.id, p, c.bytes);
             }
         }
     }
@@ -368,12 +400,20 @@ private:
         }
     }
 
+    // The direction of message c's hop h.
+    Direction& direction_at(const Logical& c, std::size_t h) {
+        const Hop& hop = c.route->hops[h];
+        return *directions_.find({hop.edge, hop.from})->second;
+    }
+
     sim::Kernel& kernel_;
     sim::Network& network_;
     Setup setup_;
     Measurement& measurement_;
+    const Route no_route_{};
     std::vector<std::unique_ptr<Logical>> logical_;
     std::map<std::pair<std::size_t, std::size_t>, std::unique_ptr<Direction>> directions_;
+    std::size_t channels_ = 0;
 };
 
 }  // namespace tsim::topologies::runner_detail

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "tsim/kernel/channel.hpp"
+#include "tsim/kernel/channel_array.hpp"
 #include "tsim/kernel/kernel.hpp"
 #include "tsim/kernel/process.hpp"
 #include "tsim/kernel/processor.hpp"
@@ -29,8 +30,11 @@ namespace tsim::sim {
 
 class AltAwaiter {
 public:
-    AltAwaiter(std::span<ChannelCore* const> guards, std::optional<Picoseconds> deadline)
-        : guards_(guards), deadline_(deadline) {}
+    // `priced_guards`: the guards the CPU is charged for, if not guards.size() (a ChannelArray is
+    // one guard here but as many channels as it has on the transputer).
+    AltAwaiter(std::span<ChannelCore* const> guards, std::optional<Picoseconds> deadline,
+               std::optional<std::size_t> priced_guards = std::nullopt)
+        : guards_(guards), deadline_(deadline), priced_(priced_guards.value_or(guards.size())) {}
     AltAwaiter(const AltAwaiter&) = delete;
     AltAwaiter& operator=(const AltAwaiter&) = delete;
 
@@ -40,7 +44,7 @@ public:
         ProcessState& s = suspend_in(h);
         state_.process = &s;
         if (s.cpu) {
-            const std::size_t n = guards_.size() + (deadline_ ? 1 : 0);
+            const std::size_t n = priced_ + (deadline_ ? 1 : 0);
             s.cpu->execute(s, {Instruction::Kind::alt, n}, Action::call<&AltAwaiter::after_instruction>(*this));
             return true;
         }
@@ -55,9 +59,12 @@ private:
     bool enable();
     void after_instruction();
     void on_timeout();
+    // The wait's reason, "alt(a, b, timer)", written when first asked for (ProcessState::block_on).
+    static const std::string* describe(void* self);
 
     std::span<ChannelCore* const> guards_;
     std::optional<Picoseconds> deadline_;
+    std::size_t priced_;
     AltState state_;
     std::string reason_;
 };
@@ -72,8 +79,9 @@ struct AltGuards {
 template <std::size_t N>
 class AltOf : private AltGuards<N>, public AltAwaiter {
 public:
-    AltOf(std::array<ChannelCore*, N> guards, std::optional<Picoseconds> deadline)
-        : AltGuards<N>{guards}, AltAwaiter(std::span<ChannelCore* const>(this->guards), deadline) {}
+    AltOf(std::array<ChannelCore*, N> guards, std::optional<Picoseconds> deadline,
+          std::optional<std::size_t> priced_guards = std::nullopt)
+        : AltGuards<N>{guards}, AltAwaiter(std::span<ChannelCore* const>(this->guards), deadline, priced_guards) {}
 };
 
 // co_await alt(a, b): waits for the first of the channels to have a sender.
@@ -90,6 +98,12 @@ AltOf<sizeof...(C)> alt_until(Picoseconds deadline, C&... channels) {
 // the wait).
 inline AltAwaiter alt(std::span<ChannelCore* const> guards, std::optional<Picoseconds> deadline = std::nullopt) {
     return AltAwaiter(guards, deadline);
+}
+// co_await alt(array): waits for a sender on any channel of a ChannelArray, priced as an alt over
+// all of its channels; array.lowest_ready() then names the one a PRI ALT over them would choose.
+template <class T>
+AltOf<1> alt(ChannelArray<T>& array) {
+    return AltOf<1>({static_cast<ChannelCore*>(&array)}, std::nullopt, array.size());
 }
 
 }  // namespace tsim::sim

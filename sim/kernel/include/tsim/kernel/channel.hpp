@@ -47,11 +47,24 @@ struct AltState {
 // What every channel shares, whatever its message type: who waits, and the alt watching it.
 class ChannelCore {
 public:
+    // Appends the name of the channel `*key` of an array, or with a null key of all of them in key
+    // order, ", " between them (ChannelArray); a single channel has none and is named by name_.
+    using Describe = void (*)(const void* context, const std::size_t* key, std::string& out);
+
     ChannelCore(std::string name, std::size_t message_bytes) : name_(std::move(name)), bytes_(message_bytes) {}
     ChannelCore(const ChannelCore&) = delete;
     ChannelCore& operator=(const ChannelCore&) = delete;
 
     const std::string& name() const noexcept { return name_; }
+    // Appends the channel's name, or for a ChannelArray the names of all its channels (an alt's
+    // wait reason lists them).
+    void append_name(std::string& out) const {
+        if (describe_) {
+            describe_(describe_context_, nullptr, out);
+        } else {
+            out += name_;
+        }
+    }
     std::size_t message_bytes() const noexcept { return bytes_; }
     // A sender is waiting: an input would complete at once.
     bool ready_for_input() const noexcept { return waiting_ != nullptr && sender_waiting_; }
@@ -77,6 +90,8 @@ protected:
 
     std::string name_;
     std::size_t bytes_;
+    Describe describe_ = nullptr;
+    const void* describe_context_ = nullptr;
     ProcessState* waiting_ = nullptr;  // the party that arrived first
     void* slot_ = nullptr;             // its value (sender) or its destination (receiver)
     bool sender_waiting_ = false;

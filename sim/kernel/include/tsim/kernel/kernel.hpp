@@ -158,6 +158,14 @@ inline void wake(ProcessState& s) {
 
 inline void ProcessState::block_on(const std::string* reason) noexcept {
     waiting_on = reason;
+    describe_wait = nullptr;
+    blocked_since = kernel->now();
+}
+
+inline void ProcessState::block_on(const std::string* (*describe)(void*), void* context) noexcept {
+    waiting_on = nullptr;
+    describe_wait = describe;
+    describe_context = context;
     blocked_since = kernel->now();
 }
 

@@ -13,6 +13,7 @@
 // when the parent continues.
 #include <coroutine>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,8 @@ public:
 
 private:
     void start();
+    // The parent's wait reason, "par (3 children)", written when first asked for.
+    static const std::string* describe(void* self);
 
     std::vector<Process> children_;
     JoinGroup group_;

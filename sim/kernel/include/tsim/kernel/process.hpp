@@ -48,8 +48,12 @@ struct ProcessState {
     std::string name;
     // What the process is blocked on, for deadlock reports ("channel F1->F2", "delay", ...).
     // Awaitables set it (through block_on) when they suspend the process; it points at storage that
-    // outlives the wait.
+    // outlives the wait. A reason that would cost a new string at every wait (an alt names all its
+    // guards) is given instead as a function that writes it on demand, called only when someone
+    // asks (a deadlock report, a trace's wait interval): describe_wait(describe_context).
     const std::string* waiting_on = nullptr;
+    const std::string* (*describe_wait)(void*) = nullptr;
+    void* describe_context = nullptr;
     Picoseconds blocked_since;
     // The innermost suspended coroutine frame of this process: what wake() resumes.
     std::coroutine_handle<> suspended;
@@ -72,6 +76,11 @@ struct ProcessState {
 
     // Marks the process blocked on `reason` from now on (for deadlock reports and wait intervals).
     void block_on(const std::string* reason) noexcept;
+    // The same with a reason written only when asked for: `describe(context)` returns it and must
+    // stay callable until the process waits on something else.
+    void block_on(const std::string* (*describe)(void*), void* context) noexcept;
+    // What the process waits on (null: nothing said).
+    const std::string* wait_reason() const { return describe_wait ? describe_wait(describe_context) : waiting_on; }
 };
 
 class Process {

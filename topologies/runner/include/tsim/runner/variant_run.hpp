@@ -93,6 +93,9 @@ struct VariantRun {
     std::vector<UnitUse> links;
     std::vector<std::vector<double>> tau;  // per sample, as the host received it
     sim::Recorder recording;
+    // The channels and link channels the runner's transport made for the messages (not printed:
+    // the invariant of a test that they grow with the messages and links, not the routes' hops).
+    std::size_t transport_channels = 0;
 };
 
 }  // namespace tsim::topologies
