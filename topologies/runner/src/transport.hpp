@@ -122,7 +122,14 @@ public:
     bool free_running() const { return setup_.feeding == Feeding::free_running; }
     // Channels and link channels the transport made (a ChannelArray counts as one), for the
     // invariant that they grow with the messages and links, not with the routes' hops.
-    std::size_t channels() const { return channels_; }
+    std::size_t channels() const {
+        std::size_t n = 0;
+        for (const auto& c : logical_)
+            n += (c->local ? 1 : 0) + (c->direct ? 1 : 0) + (c->arrived ? 1 : 0) + (c->delivered ? 1 : 0) + (c->to_task ? 1 : 0) +
+                 (c->outbox ? 1 : 0) + (c->request ? 1 : 0) + (c->from_queue ? 1 : 0);
+        for (const auto& [key, d] : directions_) n += 2 + d->payload.size();  // the header, the inputs, the payloads
+        return n;
+    }
 
     Logical& channel(MessageKind kind, TaskId from, TaskId to) {
         for (auto& c : logical_)
@@ -227,12 +234,10 @@ private:
             if (c.route->hops.empty()) {
                 c.mode = Logical::Mode::local;
                 c.local = std::make_unique<sim::Channel<Packet<S>>>(c.name, c.bytes);
-                ++channels_;
             } else if (c.route->hops.size() == 1 && users[{c.route->hops[0].edge, c.route->hops[0].from}] == 1) {
                 c.mode = Logical::Mode::direct;
                 const Hop& h = c.route->hops[0];
                 c.direct = network_.channel<Packet<S>>(port(h.from, h.out_link), c.bytes, c.name);
-                ++channels_;
             } else {
                 build_routed(c);
             }
@@ -250,28 +255,23 @@ private:
             Direction& d = direction(hop);
             d.feed.add_channel();
             d.count += c.count;
-            if (!d.payload.contains(c.bytes)) {
+            if (!d.payload.contains(c.bytes))
                 d.payload[c.bytes] = network_.channel<Packet<S>>(port(d.from, d.out_link), c.bytes, d.name + " data");
-                ++channels_;
-            }
         }
         c.arrived = std::make_unique<sim::Channel<Packet<S>>>(c.name + " arrived", c.bytes);
         c.delivered = std::make_unique<sim::Signal>(c.name + " delivered");
-        channels_ += 2;
     }
 
     // The multiplexer input of message c at hop h: "F1->F2 hop 0" (ChannelArray's describe).
     static void describe_feed(const void* context, const std::size_t* key, std::string& out) {
         const Direction& d = *static_cast<const Direction*>(context);
         bool first = true;
-        for (const auto& c : d.transport.logical_) {
-            if (key && c->id != *key) continue;
-            for (std::size_t h = 0; h < c->route->hops.size(); ++h) {
-                if (c->route->hops[h].edge != d.edge || c->route->hops[h].from != d.from) continue;
-                out += fmt::format("{}{} hop {}", first ? "" : ", ", c->name, h);
-                first = false;
-            }
-        }
+        for (const auto& c : d.transport.logical_)
+            for (std::size_t h = 0; h < c->route->hops.size() && (!key || c->id == *key); ++h)
+                if (c->route->hops[h].edge == d.edge && c->route->hops[h].from == d.from) {
+                    out += fmt::format("{}{} hop {}", first ? "" : ", ", c->name, h);
+                    first = false;
+                }
     }
 
     void build_buffers(Logical& c) {
@@ -282,18 +282,13 @@ private:
                    (c.message.kind == MessageKind::forward_to_backward || c.message.kind == MessageKind::next_forward_to_backward);
         c.early = c.latched || buffered || c.queued;
         c.ack_on_arrival = c.latched && !double_buffered();
-        if (buffered && c.message.kind != MessageKind::host_to_forward) {
+        if (buffered && c.message.kind != MessageKind::host_to_forward)
             c.outbox = std::make_unique<sim::Channel<Packet<S>>>(c.name + " outbox", c.bytes);
-            ++channels_;
-        }
-        if (c.early || c.mode == Logical::Mode::routed) {
+        if (c.early || c.mode == Logical::Mode::routed)
             c.to_task = std::make_unique<sim::Channel<Packet<S>>>(c.name + " buffered", c.bytes);
-            ++channels_;
-        }
         if (c.queued) {
             c.request = std::make_unique<sim::Channel<Packet<S>>>(c.name + " request", setup_.word_bytes);
             c.from_queue = std::make_unique<sim::Channel<Packet<S>>>(c.name + " queued", c.bytes);
-            channels_ += 2;
         }
     }
 
@@ -306,7 +301,6 @@ private:
         d->to = h.to;
         d->out_link = h.out_link;
         d->header = network_.channel<Packet<S>>(port(h.from, h.out_link), setup_.word_bytes, d->name + " header");
-        channels_ += 2;  // the header and the multiplexer's inputs
         return *directions_.emplace(key, std::move(d)).first->second;
     }
 
@@ -413,7 +407,6 @@ private:
     const Route no_route_{};
     std::vector<std::unique_ptr<Logical>> logical_;
     std::map<std::pair<std::size_t, std::size_t>, std::unique_ptr<Direction>> directions_;
-    std::size_t channels_ = 0;
 };
 
 }  // namespace tsim::topologies::runner_detail
