@@ -1,9 +1,12 @@
 // tsim explore end to end: the same output whatever --jobs (the heuristic's rounds depend only on
 // earlier results), and the best written with --out, run by `tsim run`, gives exactly the period
-// explore reported (both are simulated; nothing is copied from one to the other but the files).
+// explore reported (both are simulated; nothing is copied from one to the other but the files),
+// also for a best on fewer boards than the platform's and with tasks at high priority.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -54,5 +57,46 @@ TEST_CASE("the best explore writes with --out runs under tsim run with exactly t
         CHECK(report["period_s"] == found["best"]["period_s"]);
         CHECK(report["latency_s"] == found["best"]["latency_s"]);
         CHECK(ran["variants"][0]["processors"] == found["best"]["processors"]);
+    }
+}
+
+TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under tsim run with exactly the period explore found",
+          "[explore][tools]") {
+    const ScratchDir s("explore_boards");
+    // The modified version on two Fast9s: its own layout (6 processors from a.T0) fits on board a,
+    // so with a budget of those 6 candidates (2 buffering x 3 priorities) the best is on board a
+    // alone, the platform cut to it.
+    const std::string configs = std::string(TSIM_SOURCE_DIR) + "/configs";
+    json x = json::parse(std::ifstream(experiment));
+    x["robot"] = configs + "/robots/puma560.json";
+    x["trajectory"] = configs + "/robots/trajectories/puma560_sinusoid.json";
+    x["platform"] = configs + "/boards/fast9x2.json";
+    x["variants"] = json::array({"modified"});
+    const std::string file = s / "modified_on_two.json";
+    std::ofstream(file) << x.dump();
+    // The sequential version (every task on one T805) of the default job: its own layout's 6
+    // candidates; when this was written its F tasks at high priority were the best, host fed and
+    // free running (the REQUIRE below keeps the test about priorities if that changes).
+    for (const auto& [explored, variant, feeding] : {std::tuple{file, "modified", "free_running"}, std::tuple{file, "modified", "host_fed"},
+                                                     std::tuple{experiment, "sequential", "free_running"},
+                                                     std::tuple{experiment, "sequential", "host_fed"}}) {
+        const std::string dir = s / (std::string(variant) + "_" + feeding);
+        const json found = json::parse(run_ok(s, {"explore", explored, "--variant", variant, "--feeding", feeding, "--budget", "6",
+                                                  "--out", dir, "--format", "json"}));
+        INFO(variant << " " << feeding);
+        CHECK(found["best"]["boards"] == json::array({"a"}));
+        if (std::string(variant) == "sequential") REQUIRE(found["best"]["high_priority"] != "none");
+        const json platform = json::parse(std::ifstream(dir + "/platform.json"));
+        CHECK(platform["boards"].size() == 1);
+        CHECK(platform.value("cables", json::array()).empty());
+        const json mapping = json::parse(std::ifstream(dir + "/mapping.json"));
+        std::size_t high = 0;
+        for (const auto& t : mapping["tasks"]) high += t.value("priority", "low") == "high" ? 1 : 0;
+        CHECK((high == 0) == (found["best"]["high_priority"] == "none"));
+        const json ran = json::parse(run_ok(s, {"run", dir + "/experiment.json", "--format", "json"}));
+        REQUIRE(ran["variants"].size() == 1);
+        const json& report = std::string(feeding) == "host_fed" ? ran["variants"][0] : ran["variants"][0]["free_running"];
+        CHECK(report["period_s"] == found["best"]["period_s"]);
+        CHECK(report["latency_s"] == found["best"]["latency_s"]);
     }
 }

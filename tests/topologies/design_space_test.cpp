@@ -3,7 +3,10 @@
 // on the number of threads, and that the Pareto front is exactly the non-dominated points.
 #include <catch2/catch.hpp>
 
+#include <map>
+
 #include "runner_test_support.hpp"
+#include "tsim/explore/board_subset.hpp"
 #include "tsim/explore/design_space.hpp"
 
 using namespace tsim::topologies;
@@ -103,4 +106,83 @@ TEST_CASE("explored candidates are deterministic whatever the threads, and the u
         if (on_front) CHECK(!dominated);
         else CHECK(covered);
     }
+}
+
+TEST_CASE("the whole space adds the priorities of shared processors and the number of boards", "[explore]") {
+    const Setup s = default_job();
+    const VariantSpec& prediction = s.experiment.variants[1];  // fast9x2: boards a (host) and b
+    const VariantSpec& modified = s.experiment.variants[2];    // fast9x1
+    // Modified on one board: 78 placements, F_i and B_i always share: x 3 priorities.
+    CHECK(design_space(modified, 6).size() == 3 * 78);
+    // Prediction, hand count: on board a, P = 1..9 from every start, 2 x 45 placements, each
+    // shared (P < 12): x 3. On a and b, those that reach b (start + P > 9): 9 starts for P = 1..10,
+    // 8 for P = 11, 7 for P = 12, x 2 buffering; all but P = 12 shared (x 3).
+    const auto space = design_space(prediction, 6);
+    CHECK(space.size() == 3 * 90 + 3 * 2 * (9 * 10 + 8) + 2 * 7);
+    for (const auto& c : space) {
+        CHECK((c.boards == 1 || c.boards == 2));
+        if (c.processors == 12) CHECK(c.priority == SharedPriority::none);
+        if (c.boards == 1) CHECK(c.start + c.processors <= 9);
+        if (c.boards == 2) CHECK(c.start + c.processors > 9);
+    }
+    CHECK(candidate_boards(prediction.platform, {4, Buffering::single, 2, SharedPriority::none, 1}) == std::vector<std::string>{"a"});
+    CHECK(candidate_boards(prediction.platform, {4, Buffering::single, 7, SharedPriority::none, 2}) ==
+          std::vector<std::string>{"a", "b"});
+}
+
+TEST_CASE("a candidate on fewer boards runs on the boards nearest the host, its shared F tasks high if it says so",
+          "[explore]") {
+    const Setup s = default_job();
+    const VariantSpec& prediction = s.experiment.variants[1];
+    // 6 processors on board a: slots F1 B1 | F2 B2 | ... two tasks per processor, all shared.
+    const VariantSpec v = candidate_variant(prediction, {6, Buffering::double_, 0, SharedPriority::forward, 1}, 6);
+    CHECK(v.platform.processors.size() == 9);
+    CHECK(v.platform.boards.size() == 1);
+    for (const auto& e : v.mapping.entries) {
+        CHECK(e.processor.rfind("a.", 0) == 0);
+        CHECK(e.priority == (e.task.kind == TaskKind::forward ? TaskPriority::high : TaskPriority::low));
+    }
+    // 8 processors for 12 tasks (slots F1 B1 F2 B2 ...): slot s on processor s * 8 / 12, so slots
+    // 0, 1 (F1, B1) share processor 0 and slot 5 (B3) is alone on processor 3: B1 high, B3 low.
+    const VariantSpec w = candidate_variant(prediction, {8, Buffering::single, 0, SharedPriority::backward, 1}, 6);
+    CHECK(w.mapping.entries[6].priority == TaskPriority::high);  // B1
+    CHECK(w.mapping.entries[8].priority == TaskPriority::low);   // B3
+    std::map<std::string, int> tasks_on;
+    for (const auto& e : w.mapping.entries) ++tasks_on[e.processor];
+    for (const auto& e : w.mapping.entries)
+        CHECK(e.priority == (tasks_on[e.processor] > 1 && e.task.kind == TaskKind::backward ? TaskPriority::high : TaskPriority::low));
+}
+
+TEST_CASE("a platform cut to its boards nearest the host is the platform its cut file reads as", "[explore]") {
+    // Three Fast9s cabled a - b - c with the host on c: nearest first c, b, a.
+    const nlohmann::json doc = nlohmann::json::parse(R"({"kind": "platform", "name": "three",
+        "boards": [{"name": "a", "board": "fast9"}, {"name": "b", "board": "fast9"}, {"name": "c", "board": "fast9"}],
+        "cables": [{"from": "a.T8.2", "to": "b.T0.1"}, {"from": "b.T8.2", "to": "c.T0.1"}],
+        "link_speeds": [{"link": "a.T8.2", "link_speed_mbit_s": 10}, {"link": "c.T0.1", "link_speed_mbit_s": 10}],
+        "host": {"board": "c"}, "link_speed_mbit_s": 20})");
+    const std::vector<std::string> dirs{tsim::topologies::test::source_path("configs/boards")};
+    const Platform p = read_platform(JsonReader(doc, "three.json"), dirs);
+    CHECK(boards_by_distance(p) == std::vector<std::size_t>{2, 1, 0});
+    for (std::size_t k = 1; k <= 3; ++k) {
+        INFO(k << " boards");
+        const Platform cut = first_boards(p, k);
+        CHECK(cut.boards.size() == k);
+        CHECK(cut.processors.size() == 9 * k);
+        CHECK(cut.has_host);
+        const nlohmann::json cut_doc = first_boards_document(doc, cut);
+        CHECK(cut_doc["boards"].size() == k);
+        const Platform read = read_platform(JsonReader(cut_doc, "three.json"), dirs);
+        REQUIRE(read.processors.size() == cut.processors.size());
+        for (std::size_t n = 0; n < cut.processors.size(); ++n) CHECK(read.processors[n].name == cut.processors[n].name);
+        REQUIRE(read.connections.size() == cut.connections.size());
+        for (std::size_t c = 0; c < cut.connections.size(); ++c) {
+            CHECK(read.connections[c].kind == cut.connections[c].kind);
+            CHECK(read.connections[c].a.node == cut.connections[c].a.node);
+            CHECK(read.connections[c].a.link == cut.connections[c].a.link);
+            CHECK(read.connections[c].b.node == cut.connections[c].b.node);
+            CHECK(read.connections[c].b.link == cut.connections[c].b.link);
+            CHECK(read.connections[c].speed == cut.connections[c].speed);
+        }
+    }
+    CHECK(board_names(first_boards(p, 2)) == std::vector<std::string>{"b", "c"});
 }

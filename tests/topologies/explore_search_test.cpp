@@ -35,12 +35,14 @@ constexpr std::size_t samples = 20;
 
 TEST_CASE("a space within the budget is searched exhaustively", "[explore]") {
     const Setup s;
-    const VariantSpec& modified = s.experiment.variants[2];  // on one Fast9: 2 x (9 + 8 + ... + 4) = 78 candidates
+    // On one Fast9: 2 x (9 + 8 + ... + 4) = 78 placements, each with F_i and B_i sharing a
+    // processor, so each at three priorities: 234 candidates.
+    const VariantSpec& modified = s.experiment.variants[2];
     REQUIRE(modified.variant == Variant::modified);
-    const SearchResult r = search({s.experiment, modified, s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 78, 1});
+    const SearchResult r = search({s.experiment, modified, s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 234, 1});
     CHECK(r.exhaustive);
-    CHECK(r.space == 78);
-    CHECK(r.evaluated.size() == 78);
+    CHECK(r.space == 234);
+    CHECK(r.evaluated.size() == 234);
 }
 
 TEST_CASE("beyond the budget the search runs exactly the budget, the variant's own layout first, whatever the threads",
@@ -57,6 +59,8 @@ TEST_CASE("beyond the budget the search runs exactly the budget, the variant's o
         CHECK(one.evaluated[k].candidate.processors == two.evaluated[k].candidate.processors);
         CHECK(one.evaluated[k].candidate.buffering == two.evaluated[k].candidate.buffering);
         CHECK(one.evaluated[k].candidate.start == two.evaluated[k].candidate.start);
+        CHECK(one.evaluated[k].candidate.priority == two.evaluated[k].candidate.priority);
+        CHECK(one.evaluated[k].candidate.boards == two.evaluated[k].candidate.boards);
         REQUIRE(one.evaluated[k].run.has_value() == two.evaluated[k].run.has_value());
         if (one.evaluated[k].run) CHECK(one.evaluated[k].run->period == two.evaluated[k].run->period);
         if (one.evaluated[k].candidate.processors == 12 && one.evaluated[k].candidate.start == 0) ++own_layout;
@@ -82,8 +86,11 @@ TEST_CASE("the best of the search is the smallest objective among the candidates
 TEST_CASE("a candidate written as files runs under the ordinary experiment reader with exactly its period", "[explore]") {
     const Setup s;
     const tsim::test::ScratchDir dir("explore_files");
+    // Of every dimension: start, buffering, priorities on shared processors, one board or two.
     for (const Candidate c : {Candidate{12, Buffering::double_, 0}, Candidate{12, Buffering::double_, 4}, Candidate{5, Buffering::double_, 2},
-                              Candidate{8, Buffering::single, 0}}) {
+                              Candidate{8, Buffering::single, 0}, Candidate{8, Buffering::double_, 1, SharedPriority::forward, 1},
+                              Candidate{5, Buffering::double_, 0, SharedPriority::backward, 1},
+                              Candidate{10, Buffering::double_, 5, SharedPriority::forward, 2}}) {
         const VariantSpec v = candidate_variant(s.prediction(), c, s.robot.joints());
         const VariantRun ran = run_variant(s.experiment, v, s.robot, s.hardware, samples, Feeding::free_running);
         const CandidateFiles files = candidate_files(s.document, s.experiment, v, samples, dir.dir.string());
@@ -97,7 +104,10 @@ TEST_CASE("a candidate written as files runs under the ordinary experiment reade
         CHECK(back.samples == samples);
         const VariantRun again = run_variant(back, back.variants[0], load_robot(back.robot_path), load_hardware(back), back.samples,
                                              Feeding::free_running);
-        INFO("candidate of " << c.processors << " processors, " << to_string(c.buffering));
+        INFO("candidate of " << c.processors << " processors, " << to_string(c.buffering) << ", high " << to_string(c.priority) << ", "
+                             << c.boards << " boards");
+        CHECK(back.variants[0].platform.processors.size() == v.platform.processors.size());
+        CHECK(back.variants[0].platform.connections.size() == v.platform.connections.size());
         CHECK(again.period == ran.period);
         CHECK(again.latency == ran.latency);
         CHECK(again.processors == ran.processors);

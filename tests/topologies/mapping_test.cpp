@@ -145,3 +145,30 @@ TEST_CASE("a mapping is single-buffered unless it asks for double buffering", "[
     CHECK(mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0"}], "buffering": "double"})").buffering ==
           Buffering::double_);
 }
+
+TEST_CASE("a task runs at low priority unless its entry says high, and the placement carries it", "[mapping][priority]") {
+    const Platform p = shipped_platform("fast9x1");
+    const auto m = mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0", "priority": "high"},
+                                            {"task": "B1", "processor": "a.T0", "priority": "low"},
+                                            {"task": "F2", "processor": "a.T1"}, {"task": "B2", "processor": "a.T1"}]})");
+    REQUIRE(m.entries.size() == 4);
+    CHECK(m.entries[0].priority == TaskPriority::high);
+    CHECK(m.entries[1].priority == TaskPriority::low);
+    CHECK(m.entries[2].priority == TaskPriority::low);  // no "priority": low, as the paper's tasks
+    const Placement pl = place_tasks(m, 2, p, link_graph(p));
+    REQUIRE(pl.priority_of_task.size() == task_count(2));
+    CHECK(pl.priority_of_task[task_index({TaskKind::forward, 1}, 2)] == TaskPriority::high);
+    CHECK(pl.priority_of_task[task_index({TaskKind::backward, 1}, 2)] == TaskPriority::low);
+    CHECK(pl.priority_of_task[task_index({TaskKind::forward, 2}, 2)] == TaskPriority::low);
+    CHECK(pl.priority_of_task[task_index({TaskKind::host_input, 0}, 2)] == TaskPriority::low);
+    // A generated mapping's tasks are all low.
+    const Placement generated_placement = place_tasks(generated(Variant::modified), 2, p, link_graph(p));
+    for (const TaskPriority t : generated_placement.priority_of_task) CHECK(t == TaskPriority::low);
+}
+
+TEST_CASE("a task priority other than high or low is an error at the entry's priority", "[mapping][priority][errors]") {
+    CHECK(error_of([] { mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0", "priority": "urgent"}]})"); }) ==
+          "m.json: /tasks/0/priority: expected \"high\" or \"low\", got \"urgent\"");
+    CHECK(error_of([] { mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0"}, {"task": "B1", "processor": "a.T0", "priority": 1}]})"); })
+              .rfind("m.json: /tasks/1/priority: ", 0) == 0);
+}

@@ -1,6 +1,7 @@
 // tsim explore EXPERIMENT: searches the design space of one variant of an experiment on its
 // platform (topologies/explore: the generated placement folded onto 1 .. the needed processors,
-// single- and double-buffered, the C004s configured for each), every candidate it takes
+// single- and double-buffered, priorities on shared processors, the number of boards, the C004s
+// configured for each), every candidate it takes
 // simulated, within a budget of runs (exhaustive when the space is within it, a seeded local
 // search beyond: search.hpp); prints the candidates, the Pareto front of processors against the
 // objective and the best, and with --out writes the best as files `tsim run` reproduces. A
@@ -15,6 +16,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "command.hpp"
 #include "output_file.hpp"
@@ -48,6 +50,12 @@ struct ExploreOptions {
 
 std::string us(sim::Picoseconds p) { return fmt::format("{:.2f}", static_cast<double>(p.count()) / 1e6); }
 std::string buffering_name(const Candidate& c) { return std::string(to_string(c.buffering)); }
+// The tasks of shared processors at high priority: "-" (none), "F" or "B".
+std::string high_name(const Candidate& c) {
+    return c.priority == SharedPriority::none ? "-" : c.priority == SharedPriority::forward ? "F" : "B";
+}
+// The boards a candidate is built of: "a+b".
+std::string boards_name(const Platform& platform, const Candidate& c) { return fmt::format("{}", fmt::join(candidate_boards(platform, c), "+")); }
 
 const VariantSpec& chosen_variant(const Experiment& e, const std::string& name) {
     const auto v = parse_variant(name);
@@ -98,11 +106,12 @@ void write_candidate(const std::string& dir, const CandidateFiles& files) {
 
 Json point_json(const Platform& platform, const Evaluated& x) {
     const VariantRun& r = *x.run;
-    return {{"processors", r.processors}, {"start", start_processor(platform, x.candidate.start)},
+    return {{"processors", r.processors}, {"start", start_processor(platform, x.candidate)},
             {"buffering", buffering_name(x.candidate)}, {"period_s", r.period.seconds()},
             {"latency_s", r.latency.seconds()}, {"formula_s", r.formula.seconds()},
             {"ratio", static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count())},
-            {"bound_s", r.bound.seconds()}, {"c004_connections", r.c004_connections}};
+            {"bound_s", r.bound.seconds()}, {"c004_connections", r.c004_connections},
+            {"high_priority", to_string(x.candidate.priority)}, {"boards", candidate_boards(platform, x.candidate)}};
 }
 
 struct Report {
@@ -128,8 +137,9 @@ std::string report_json(const Report& rep) {
     for (const std::size_t k : r.front) out["front"].push_back(point_json(platform, r.evaluated[k]));
     for (const auto& x : r.evaluated) {
         Json c = x.run ? point_json(platform, x)
-                       : Json{{"processors", x.candidate.processors}, {"start", start_processor(platform, x.candidate.start)},
-                              {"buffering", buffering_name(x.candidate)}};
+                       : Json{{"processors", x.candidate.processors}, {"start", start_processor(platform, x.candidate)},
+                              {"buffering", buffering_name(x.candidate)}, {"high_priority", to_string(x.candidate.priority)},
+                              {"boards", candidate_boards(platform, x.candidate)}};
         c["deadlock"] = !x.run.has_value();
         out["candidates"].push_back(std::move(c));
     }
@@ -141,26 +151,28 @@ std::string report_table(const Report& rep) {
     std::string out = fmt::format("{}: {} on {}, {}, objective {} (times in microseconds)\n{}\n", rep.experiment.name,
                                   to_string(rep.variant.variant), rep.variant.platform.name, rep.options.feeding,
                                   rep.options.objective, method_sentence(r, rep.limits));
-    out += fmt::format("{:>5} {:<7} {:<9} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "start", "buffering", "period", "latency",
-                       "formula", "ratio", "bound", "front");
+    out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "boards", "start", "buffering",
+                       "high", "period", "latency", "formula", "ratio", "bound", "front");
     const Platform& platform = rep.variant.platform;
     for (std::size_t k = 0; k < r.evaluated.size(); ++k) {
         const Evaluated& x = r.evaluated[k];
-        const std::string start = start_processor(platform, x.candidate.start);
+        const std::string start = start_processor(platform, x.candidate);
         if (!x.run) {
-            out += fmt::format("{:>5} {:<7} {:<9} {:>10}\n", x.candidate.processors, start, buffering_name(x.candidate), "deadlock");
+            out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10}\n", x.candidate.processors, boards_name(platform, x.candidate), start,
+                               buffering_name(x.candidate), high_name(x.candidate), "deadlock");
             continue;
         }
         const bool on_front = std::find(r.front.begin(), r.front.end(), k) != r.front.end();
         const double ratio = static_cast<double>(x.run->period.count()) / static_cast<double>(x.run->formula.count());
-        out += fmt::format("{:>5} {:<7} {:<9} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors, start, buffering_name(x.candidate),
-                           us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
+        out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors,
+                           boards_name(platform, x.candidate), start, buffering_name(x.candidate), high_name(x.candidate), us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
                            on_front ? "  *" : "");
     }
     const Evaluated& best = r.evaluated[r.front.back()];
-    out += fmt::format("best: {} processors from {}, {}-buffered: period {}, latency {}; lowest bound of the candidates run {} "
-                       "(best period / bound {:.3f})\n",
-                       best.run->processors, start_processor(platform, best.candidate.start), buffering_name(best.candidate), us(best.run->period), us(best.run->latency),
+    out += fmt::format("best: {} processors from {} on boards {}, {}-buffered, high priority: {}: period {}, latency {}; lowest bound of the "
+                       "candidates run {} (best period / bound {:.3f})\n",
+                       best.run->processors, start_processor(platform, best.candidate), boards_name(platform, best.candidate),
+                       buffering_name(best.candidate), to_string(best.candidate.priority), us(best.run->period), us(best.run->latency),
                        us(r.bound), static_cast<double>(best.run->period.count()) / static_cast<double>(r.bound.count()));
     if (!rep.written.empty()) out += fmt::format("written: {} (tsim run {})\n", rep.written, rep.written);
     return out;
@@ -203,14 +215,16 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "explore",
         "Search the design space of one variant on its platform for the best network: the generated placement\n"
         "folded onto 1 .. the processors it needs, laid from every position of the pipeline order (start), single-\n"
-        "and double-buffered, the C004s configured for each.\n"
+        "and double-buffered; where tasks share a processor, with none, its F tasks or its B tasks at high priority\n"
+        "(column high: -, F, B); on a platform of several boards, on the 1 .. all boards nearest the host along the\n"
+        "cables (column boards); the C004s configured for each.\n"
         "Every candidate searched is simulated. Exhaustive when the space has at most --budget candidates;\n"
         "beyond, a seeded local search (the variant's own layout, then the neighbours of the Pareto front, then\n"
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
         "Pareto front of processors against the objective (*), and the best; --out DIR writes the best as\n"
         "DIR/platform.json, DIR/mapping.json and DIR/experiment.json, which `tsim run DIR/experiment.json` runs\n"
-        "with exactly the period found. Not searched yet: task order and priority on a shared processor, other\n"
-        "crossbar settings than the greedy's, the number of boards (topologies/README.md, \"Design-space exploration\").\n"
+        "with exactly the period found. Not searched yet: placements other than the folded pipeline, other\n"
+        "crossbar settings than the greedy's (topologies/README.md, \"Design-space exploration\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();

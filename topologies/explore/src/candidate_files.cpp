@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "tsim/explore/board_subset.hpp"
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/json_reader.hpp"
 
@@ -53,6 +54,7 @@ json crossbar_settings(const Platform& p) {
 json platform_document(const Platform& p) {
     json doc = document_at(p.where);
     if (doc.contains("generate")) return doc;  // no boards to inline, no C004
+    doc = first_boards_document(doc, p);       // the boards the candidate has (board_subset.hpp)
     for (std::size_t i = 0; i < p.boards.size(); ++i)
         if (doc["boards"][i]["board"].is_string()) doc["boards"][i]["board"] = document_at(p.boards[i].board.where);
     doc["c004"] = crossbar_settings(p);
@@ -62,7 +64,10 @@ json platform_document(const Platform& p) {
 
 json mapping_document(const MappingSpec& m) {
     json doc = {{"kind", "mapping"}, {"buffering", std::string(to_string(m.buffering))}, {"tasks", json::array()}};
-    for (const auto& e : m.entries) doc["tasks"].push_back({{"task", task_name(e.task)}, {"processor", e.processor}});
+    for (const auto& e : m.entries) {
+        doc["tasks"].push_back({{"task", task_name(e.task)}, {"processor", e.processor}});
+        if (e.priority == TaskPriority::high) doc["tasks"].back()["priority"] = "high";
+    }
     if (m.queue_slots) doc["queue_slots"] = *m.queue_slots;
     return doc;
 }

@@ -1,12 +1,16 @@
 #include "tsim/explore/design_space.hpp"
 
 #include <algorithm>
+#include <map>
 #include <atomic>
 #include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include <fmt/format.h>
+
+#include "tsim/explore/board_subset.hpp"
 #include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/placement.hpp"
 #include "tsim/network/routing.hpp"
@@ -39,9 +43,94 @@ std::string start_processor(const Platform& platform, std::size_t start) {
     return platform.processors.at(generated_order(platform, link_graph(platform)).at(start)).name;
 }
 
+std::string start_processor(const Platform& platform, const Candidate& candidate) {
+    return start_processor(first_boards(platform, candidate.boards), candidate.start);
+}
+
+std::vector<std::string> candidate_boards(const Platform& platform, const Candidate& candidate) {
+    return board_names(first_boards(platform, candidate.boards));
+}
+
+std::string_view to_string(SharedPriority priority) {
+    switch (priority) {
+        case SharedPriority::none: return "none";
+        case SharedPriority::forward: return "forward";
+        case SharedPriority::backward: return "backward";
+    }
+    return "?";
+}
+
+namespace {
+
+// Whether the folded placement of P processors puts two tasks on one of them.
+bool shares_a_processor(Variant variant, std::size_t joints, std::size_t processors) {
+    auto slots = *generated_slots(variant, joints, processors, true);
+    std::sort(slots.begin(), slots.end());
+    return std::adjacent_find(slots.begin(), slots.end()) != slots.end();
+}
+
+// Whether positions [start, start + P) of `order` include a processor of board `board`.
+bool reaches_board(const Platform& platform, const std::vector<std::size_t>& order, const Candidate& c, std::size_t board) {
+    for (std::size_t s = c.start; s < c.start + c.processors; ++s)
+        if (platform.processors[order[s]].board == board) return true;
+    return false;
+}
+
+// The priorities of one placement: each task low, except on a processor that runs more than one
+// task those of the candidate's kind (F or B) at high priority.
+void set_priorities(MappingSpec& m, SharedPriority priority) {
+    if (priority == SharedPriority::none) return;
+    std::map<std::string, std::size_t> tasks_on;
+    for (const auto& e : m.entries) ++tasks_on[e.processor];
+    const TaskKind kind = priority == SharedPriority::forward ? TaskKind::forward : TaskKind::backward;
+    for (auto& e : m.entries)
+        if (tasks_on[e.processor] > 1 && e.task.kind == kind) e.priority = TaskPriority::high;
+}
+
+}  // namespace
+
+std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints) {
+    const Platform& full = base.platform;
+    const auto nearest = boards_by_distance(full);
+    std::vector<Candidate> out;
+    for (std::size_t k = 1; k <= std::max<std::size_t>(1, full.boards.size()); ++k) {
+        const Platform platform = first_boards(full, k);
+        const auto order = generated_order(platform, link_graph(platform));
+        // The k-th nearest board's index in the truncated platform (boards keep the file's order).
+        std::size_t last = 0;
+        for (std::size_t j = 0; j + 1 < k; ++j) last += nearest[j] < nearest[k - 1] ? 1 : 0;
+        for (Candidate c : design_space(base.variant, joints, platform.processors.size())) {
+            if (k > 1 && !reaches_board(platform, order, c, last)) continue;
+            c.boards = k;
+            out.push_back(c);
+            if (!shares_a_processor(base.variant, joints, c.processors)) continue;
+            for (const SharedPriority p : {SharedPriority::forward, SharedPriority::backward}) {
+                c.priority = p;
+                out.push_back(c);
+            }
+        }
+    }
+    return out;
+}
+
+std::string space_dimensions(const std::vector<Candidate>& space) {
+    std::size_t fewest = space.empty() ? 0 : space.front().processors, most = 0, boards = 1;
+    bool priorities = false;
+    for (const auto& c : space) {
+        fewest = std::min(fewest, c.processors);
+        most = std::max(most, c.processors);
+        boards = std::max(boards, c.boards);
+        priorities = priorities || c.priority != SharedPriority::none;
+    }
+    return fmt::format("P = {}..{} processors from every start, single or double buffering{}, {}", fewest, most,
+                       priorities ? ", F or B tasks of a shared processor at high priority" : "",
+                       boards > 1 ? fmt::format("1..{} boards", boards) : std::string("1 board"));
+}
+
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints) {
     VariantSpec v = base;
-    const Platform& platform = base.platform;
+    v.platform = first_boards(base.platform, candidate.boards);
+    const Platform platform = v.platform;
     const LinkGraph graph = link_graph(platform);
     const auto order = generated_order(platform, graph);
     const auto slots = generated_slots(base.variant, joints, candidate.processors, true);
@@ -51,6 +140,7 @@ VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidat
     m.queue_slots = base.mapping.queue_slots;
     for (std::size_t t = 0; t < 2 * joints; ++t)
         m.entries.push_back({task_at(t, joints), platform.processors[order[candidate.start + (*slots)[t]]].name, m.where});
+    set_priorities(m, candidate.priority);
     v.mapping = m;
     if (platform.crossbars_auto) {
         const Placement placed = place_tasks(m, joints, platform, graph);

@@ -29,7 +29,8 @@ public:
             if (round.size() < room && !done(k) && std::find(round.begin(), round.end(), k) == round.end()) round.push_back(k);
         };
         if (evaluated_.empty()) {
-            const std::size_t most = space_.back().processors;
+            std::size_t most = 0;
+            for (const auto& c : space_) most = std::max(most, c.processors);
             for (std::size_t k = 0; k < space_.size(); ++k)
                 if (space_[k].processors == most && space_[k].start == 0) add(k);
             return round;
@@ -39,7 +40,7 @@ public:
         for (const std::size_t f : pareto_front(ordered, limits_.objective)) {
             const Candidate& c = ordered[f].candidate;
             for (std::size_t k = 0; k < space_.size(); ++k)
-                if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start)) add(k);
+                if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start) && near(space_[k].boards, c.boards)) add(k);
         }
         if (!round.empty()) return round;
         std::vector<std::size_t> left;
@@ -87,9 +88,10 @@ std::vector<Evaluated> heuristic(const EvaluationSetting& setting, const std::ve
 
 SearchResult search(const EvaluationSetting& given, const SearchLimits& limits,
                     const std::function<void(std::size_t done, std::size_t total)>& progress) {
-    const auto space = design_space(given.base.variant, given.robot.joints(), given.base.platform.processors.size());
+    const auto space = design_space(given.base, given.robot.joints());
     SearchResult out;
     out.space = space.size();
+    out.dimensions = space_dimensions(space);
     out.exhaustive = space.size() <= limits.budget;
     const std::size_t total = std::min(space.size(), limits.budget);
     std::size_t done = 0;
@@ -108,12 +110,12 @@ SearchResult search(const EvaluationSetting& given, const SearchLimits& limits,
 
 std::string method_sentence(const SearchResult& r, const SearchLimits& limits) {
     if (r.exhaustive)
-        return fmt::format("exhaustive search: the {} candidates of the design space are within the budget of {} runs, so every one is simulated",
-                           r.space, limits.budget);
-    return fmt::format("heuristic search: the design space of {} candidates exceeds the budget of {} runs, so a seeded local search "
+        return fmt::format("exhaustive search: the {} candidates of the design space ({}) are within the budget of {} runs, so every one is simulated",
+                           r.space, r.dimensions, limits.budget);
+    return fmt::format("heuristic search: the design space of {} candidates ({}) exceeds the budget of {} runs, so a seeded local search "
                        "(seed {}) simulated {} of them: the variant's own layout, then the neighbours of the Pareto front, then "
                        "seeded picks",
-                       r.space, limits.budget, limits.seed, r.evaluated.size());
+                       r.space, r.dimensions, limits.budget, limits.seed, r.evaluated.size());
 }
 
 }  // namespace tsim::topologies

@@ -18,6 +18,8 @@ std::string_view to_string(Variant variant) {
 
 std::string_view to_string(Buffering buffering) { return buffering == Buffering::single ? "single" : "double"; }
 
+std::string_view to_string(TaskPriority priority) { return priority == TaskPriority::low ? "low" : "high"; }
+
 std::optional<Variant> parse_variant(std::string_view name) {
     for (const Variant v : {Variant::sequential, Variant::prediction, Variant::modified, Variant::wavefront})
         if (to_string(v) == name) return v;
@@ -33,6 +35,17 @@ std::size_t processors_needed(Variant variant, std::size_t joints) {
     }
     return 1;
 }
+
+namespace {
+
+TaskPriority read_priority(const JsonReader& r) {
+    const std::string name = r.as_string();
+    if (name == "high") return TaskPriority::high;
+    if (name != "low") throw r.error(fmt::format("expected \"high\" or \"low\", got \"{}\"", name));
+    return TaskPriority::low;
+}
+
+}  // namespace
 
 MappingSpec read_mapping(const JsonReader& r) {
     MappingSpec spec;
@@ -71,6 +84,7 @@ MappingSpec read_mapping(const JsonReader& r) {
             if (!seen.insert(*task).second) throw name.error(fmt::format("duplicate task {}", name.as_string()));
             const JsonReader processor = e.at("processor");
             spec.entries.push_back(MappingEntry{*task, processor.as_string(), Location::of(processor)});
+            if (auto priority = e.find("priority")) spec.entries.back().priority = read_priority(*priority);
             e.finish();
         }
     }

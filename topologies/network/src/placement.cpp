@@ -59,6 +59,7 @@ std::vector<std::size_t> generated_nodes(const MappingSpec& mapping, std::size_t
 Placement place_tasks(const MappingSpec& mapping, std::size_t joints, const Platform& platform,
                       const LinkGraph& graph) {
     Placement placement;
+    placement.priority_of_task.assign(task_count(joints), TaskPriority::low);
     std::vector<const MappingEntry*> entry_of(task_count(joints), nullptr);
     if (mapping.generate) {
         placement.node_of_task = generated_nodes(mapping, joints, platform, graph);
@@ -80,6 +81,7 @@ Placement place_tasks(const MappingSpec& mapping, std::size_t joints, const Plat
                 throw e.where.error(fmt::format("task {} cannot run on the host: it runs only host_in and host_out",
                                                 task_name(e.task)));
             placement.node_of_task[task_index(e.task, joints)] = *node;
+            placement.priority_of_task[task_index(e.task, joints)] = e.priority;
             entry_of[task_index(e.task, joints)] = &e;
         }
         for (std::size_t t = 0; t < task_count(joints); ++t) {

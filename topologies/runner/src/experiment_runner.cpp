@@ -300,16 +300,21 @@ private:
             task_account_[t] = account_of(CpuRole::task_accounts) + next[placement_.node_of_task[t]]++;
     }
 
+    // Task t's process priority, as its mapping entry says (low unless "priority": "high").
+    sim::Priority priority_of(std::size_t t) const {
+        return placement_.priority_of_task[t] == TaskPriority::high ? sim::Priority::high : sim::Priority::low;
+    }
+
     void spawn_all() {
         // Routing processes first and at high priority: they only move messages and block at once.
         number_task_accounts();
         transport_->spawn_routing();
         for (std::size_t i = 0; i < joints_; ++i)
-            transport_->place(placement_.node_of_task[i], forward_process(i), task_name(TaskId{TaskKind::forward, i + 1}), sim::Priority::low,
+            transport_->place(placement_.node_of_task[i], forward_process(i), task_name(TaskId{TaskKind::forward, i + 1}), priority_of(i),
                   task_account_[i]);
         for (std::size_t i = 0; i < joints_; ++i)
             transport_->place(placement_.node_of_task[joints_ + i], backward_process(i), task_name(TaskId{TaskKind::backward, i + 1}),
-                  sim::Priority::low, task_account_[joints_ + i]);
+                  priority_of(joints_ + i), task_account_[joints_ + i]);
         if (transport_->free_running()) {
             for (std::size_t i = 0; i < joints_; ++i) {
                 transport_->place(placement_.node_of_task[i], source(i), fmt::format("source{}", i + 1), sim::Priority::low, account_of(CpuRole::source_sink));

@@ -1,9 +1,10 @@
 #pragma once
 // A candidate of `tsim explore` as files (`--out DIR`): a platform, a mapping and an experiment
 // that `tsim run DIR/experiment.json` runs exactly as the candidate ran. The platform is the
-// variant's own platform document with its boards inlined (so it does not depend on where board
-// files are looked for) and its C004 connections written out ("c004": a list, used as written);
-// the mapping lists every task's processor and the buffering; the experiment is the explored
+// variant's own platform document cut to the candidate's boards (board_subset.hpp), with its
+// boards inlined (so it does not depend on where board files are looked for) and its C004
+// connections written out ("c004": a list, used as written); the mapping lists every task's
+// processor, its priority when high, and the buffering; the experiment is the explored
 // one with that variant only, the platform and mapping by relative path, and the robot, the
 // trajectory and every hardware file by path from DIR (built-in files by their built-in path),
 // with the experiment's overrides as they were.

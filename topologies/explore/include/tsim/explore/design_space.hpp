@@ -6,15 +6,24 @@
 // needs (at most the platform's), laid from position `start` of the pipeline order (0: the
 // host's processor, as the generated mappings; later starts move where the pipeline crosses
 // from board to board, and away from the host), single- or double-buffered, its C004s
-// configured for that placement when the platform's are "auto" (crossbar_assignment.hpp). For a
-// platform of M processors that is 2 x sum over P of (M - P + 1) candidates (300 for the
-// prediction version of a 6-joint arm on two Fast9s); search.hpp decides which are run, none is
-// estimated. Not searched yet: other placements than the folded pipeline, task order and
-// priority on a shared processor, crossbar settings other than the greedy's, the number of boards.
+// configured for that placement when the platform's are "auto" (crossbar_assignment.hpp).
+// Where tasks share a processor, which of them run at high priority: none (every task low, as
+// the paper's), the F tasks of each shared processor, or its B tasks (a high priority task runs
+// until it blocks, never timesliced: it decides how F_i of one sample and B_i of an earlier one
+// interleave). On a platform of several boards, the number of boards k = 1 .. its boards: the
+// platform truncated to the k nearest the host along the cables (board_subset.hpp), with the
+// candidates of k boards that use a processor of the k-th (the others are those of fewer
+// boards). design_space(Variant, ...) gives one board count's placements and buffering;
+// design_space(VariantSpec, ...) the whole space: for fast9x2's prediction version of a 6-joint
+// arm 90 x 3 on one board + 105 placements on two (98 of them shared, x 3) = 872 candidates;
+// search.hpp decides which are run, none is estimated. Not searched yet: other placements than
+// the folded pipeline, the order of tasks of one priority on a shared processor (F before B, the
+// order they are spawned in), crossbar settings other than the greedy's.
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tsim/dynamics/robot.hpp"
@@ -24,14 +33,29 @@
 
 namespace tsim::topologies {
 
+// Which tasks of a processor that runs more than one run at high priority (the others low).
+enum class SharedPriority { none, forward, backward };
+std::string_view to_string(SharedPriority priority);
+
 struct Candidate {
     std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
     Buffering buffering = Buffering::single;
     std::size_t start = 0;       // the position along the pipeline order of the first slot
+    SharedPriority priority = SharedPriority::none;
+    std::size_t boards = 0;      // k: on the first k boards (first_boards); 0: all the platform's
 };
 
-// The candidates of `variant` in a fixed order (P ascending, then start, single before double).
+// The placements and buffering of `variant` on `platform_processors` processors in a fixed order
+// (P ascending, then start, single before double), every task at low priority, all boards.
 std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors);
+// The whole space of `base` on its platform, in a fixed order: boards ascending, then as above,
+// each placement with its priorities (none, forward, backward; only none where no processor
+// runs two tasks). Of equal points the Pareto front keeps the first: fewer boards, low priority.
+std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints);
+
+// What a space searches, for the method sentence: "P = 1..12 processors from every start, single
+// or double buffering, F or B tasks of a shared processor at high priority, 1..2 boards".
+std::string space_dimensions(const std::vector<Candidate>& space);
 
 // The variant as the candidate runs it: an explicit mapping of the folded placement on `base`'s
 // platform, with the C004 connections made for it if the platform's are "auto" (then written, so
@@ -41,6 +65,9 @@ std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::si
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints);
 // The processor at position `start` of `platform`'s pipeline order (where the candidate's first slot is).
 std::string start_processor(const Platform& platform, std::size_t start);
+// The candidate's first processor and the boards it is on (its platform's, truncated to k).
+std::string start_processor(const Platform& platform, const Candidate& candidate);
+std::vector<std::string> candidate_boards(const Platform& platform, const Candidate& candidate);
 
 // A candidate's run, or none when it deadlocked (single-buffered messages sharing a link can
 // block each other: such a candidate is infeasible, not an error of the search).

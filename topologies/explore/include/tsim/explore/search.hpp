@@ -7,9 +7,11 @@
 // "tsim explore"), in rounds whose candidates depend only on the results of earlier rounds (so
 // the result is the same whatever the threads):
 //   1. the candidates of the variant's own layout (P = the processors it needs, from the host's
-//      processor, single- and then double-buffered): never worse than the generated mapping;
-//   2. the unevaluated neighbours (P and start each within one of a point's, either buffering) of
-//      every point of the current front, in candidate order: the front moves where it improves;
+//      processor, single- and then double-buffered, each priority): never worse than the
+//      generated mapping;
+//   2. the unevaluated neighbours (P, start and boards each within one of a point's, either
+//      buffering, any priority) of every point of the current front, in candidate order: the
+//      front moves where it improves;
 //   3. when no front point has an unevaluated neighbour, one unevaluated candidate drawn with
 //      the seed (splitmix64), so a small budget still spreads over the space.
 // It stops when `budget` candidates have run. The seed is used only in step 3.
@@ -37,6 +39,7 @@ struct SearchResult {
     // The smallest lower bound on the period among the candidates that ran (period_bound.hpp): no
     // evaluated candidate can run faster. Zero when none ran.
     sim::Picoseconds bound;
+    std::string dimensions;  // what the space searches (space_dimensions)
 };
 
 // `progress`, if given, is called after each candidate simulated with how many have been and

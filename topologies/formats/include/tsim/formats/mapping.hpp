@@ -37,10 +37,18 @@ std::string_view to_string(Buffering buffering);
 // How many processors the generated mapping of a variant uses for an N-joint arm.
 std::size_t processors_needed(Variant variant, std::size_t joints);
 
+// The T805 priority a task's process runs at (a task entry's "priority"; low by default, as the
+// paper's tasks). A high priority process runs until it blocks and preempts low priority ones
+// (sim/t805 transputer.hpp): of tasks sharing a processor, the high priority one computes
+// without being timesliced, so which runs high decides how they interleave.
+enum class TaskPriority { low, high };
+std::string_view to_string(TaskPriority priority);
+
 struct MappingEntry {
     TaskId task;
     std::string processor;
     Location where;  // the entry's "processor" value
+    TaskPriority priority = TaskPriority::low;
 };
 
 struct MappingSpec {

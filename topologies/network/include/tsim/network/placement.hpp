@@ -28,6 +28,9 @@ struct MessageRoute {
 struct Placement {
     std::vector<std::size_t> node_of_task;  // by task index; a platform node (processor or host)
     std::vector<MessageRoute> messages;     // every message of one sample with its route
+    // By task index: the priority its process runs at (the mapping entry's; low for generated
+    // mappings and the host's tasks).
+    std::vector<TaskPriority> priority_of_task;
 };
 
 // Places the tasks of an N-joint arm on a platform and routes every message, or throws

@@ -1,0 +1,92 @@
+// A mapping's task priorities as the runner honours them (mapping.hpp, TaskPriority; the T805's
+// two priorities, sim/t805 transputer.hpp). Hand-derived: a high priority process runs until it
+// blocks, and high priority processes do not preempt each other, so every computation of a high
+// priority task is one stretch of the CPU, its own compute alone, whatever else becomes ready on
+// its transputer (the destination buffers, themselves high priority, wait for it); at low
+// priority the same task's computations are cut by those buffers. The low priority task beside a
+// high priority one is cut by it too: the order of execution changes.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <fmt/format.h>
+
+#include "runner_test_support.hpp"
+#include "tsim/runner/experiment_runner.hpp"
+
+using namespace tsim::topologies;
+using tsim::topologies::test::experiment_json;
+using tsim::topologies::test::experiment_of;
+
+namespace {
+
+constexpr std::size_t samples = 12;
+
+// The modified version's layout (F_i and B_i together on the i-th processor of fast9x1), written
+// as an explicit mapping whose F tasks run at `forward` priority.
+VariantSpec modified_with(const Experiment& e, TaskPriority forward) {
+    VariantSpec v = e.variants[2];
+    REQUIRE(v.variant == Variant::modified);
+    MappingSpec m;
+    m.where = v.mapping.where;
+    for (std::size_t i = 1; i <= 6; ++i) {
+        const std::string cpu = fmt::format("a.T{}", i - 1);
+        m.entries.push_back({TaskId{TaskKind::forward, i}, cpu, m.where, forward});
+        m.entries.push_back({TaskId{TaskKind::backward, i}, cpu, m.where, TaskPriority::low});
+    }
+    v.mapping = m;
+    return v;
+}
+
+// The stretches of CPU time (one interval each: the transputer records one per stretch it ran a
+// process without a switch) on the track of process `name`: all of them, and those exactly
+// `length` long.
+struct Stretches {
+    std::size_t all = 0;
+    std::size_t of_length = 0;
+};
+Stretches stretches(const tsim::sim::Recorder& r, const std::string& name, tsim::sim::Picoseconds length) {
+    Stretches out;
+    for (const auto& i : r.intervals()) {
+        const auto& track = r.tracks()[i.track];
+        if (track.kind != tsim::sim::TrackKind::process || i.activity != tsim::sim::Activity::compute || track.name != name) continue;
+        ++out.all;
+        if (i.end - i.begin == length) ++out.of_length;
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("a high priority task computes each sample in one stretch and interrupts the low priority task beside it",
+          "[runner][priority]") {
+    const Experiment e = experiment_of(experiment_json(nlohmann::json::object()));
+    const auto robot = load_robot(e.robot_path);
+    const auto hardware = load_hardware(e);
+    const auto run = [&](TaskPriority forward) {
+        return run_variant(e, modified_with(e, forward), robot, hardware, samples, Feeding::free_running, true);
+    };
+    const VariantRun low = run(TaskPriority::low);
+    const VariantRun high = run(TaskPriority::high);
+    std::size_t cut_low_f = 0, low_b = 0, high_b = 0;
+    for (std::size_t i = 1; i <= 6; ++i) {
+        const std::string f = fmt::format("F{}", i), b = fmt::format("B{}", i);
+        INFO(f);
+        // t(F_i): the time of its code on its CPU (the measurement's, not the recorder's); the
+        // modified version predicts nothing, so every sample's computation takes exactly that.
+        const auto t_f = high.components.forward[i - 1];
+        REQUIRE(t_f == low.components.forward[i - 1]);
+        // High: every sample's computation is one stretch of exactly t(F_i), its own compute alone.
+        CHECK(stretches(high.recording, f, t_f).of_length == samples);
+        if (stretches(low.recording, f, t_f).of_length < samples) ++cut_low_f;
+        low_b += stretches(low.recording, b, t_f).all;
+        high_b += stretches(high.recording, b, t_f).all;
+    }
+    // At low priority some F_i's computation is cut (by the buffers): the one stretch is the
+    // priority's doing.
+    CHECK(cut_low_f > 0);
+    // The B tasks beside high priority F tasks are cut more often than beside low priority ones.
+    CHECK(high_b > low_b);
+    // The order of execution changed, and with it the times.
+    CHECK(high.period != low.period);
+}
