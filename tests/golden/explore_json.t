@@ -6,8 +6,8 @@ $ tsim explore configs/experiments/fast9_puma560.json --variant modified --objec
  "feeding": "free_running",
  "objective": "latency",
  "method": "heuristic",
- "why": "heuristic search: the design space of 78 candidates exceeds the budget of 3 runs, so a seeded local search (seed 1) simulated 3 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks",
- "space": 78,
+ "why": "heuristic search: the design space of 234 candidates (P = 1..6 processors from every start, single or double buffering, F or B tasks of a shared processor at high priority, 1 board) exceeds the budget of 3 runs, so a seeded local search (seed 1) simulated 3 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks",
+ "space": 234,
  "budget": 3,
  "seed": 1,
  "best": {
@@ -20,5 +20,5 @@ $ tsim explore configs/experiments/fast9_puma560.json --variant modified --objec
   "ratio": 1.2073250952907906,
   "bound_s": 0.00040665,
   "c004_connections": [],
-  "experiment": null
- },
+  "high_priority": "none",
+  "boards": [
