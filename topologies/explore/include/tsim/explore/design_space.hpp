@@ -15,7 +15,7 @@
 // candidates of k boards that use a processor of the k-th (the others are those of fewer
 // boards). design_space(Variant, ...) gives one board count's placements and buffering;
 // design_space(VariantSpec, ...) the whole space: for fast9x2's prediction version of a 6-joint
-// arm 90 x 3 on one board + 105 placements on two (98 of them shared, x 3) = 872 candidates;
+// arm 90 placements x 3 on one board + 210 reaching the second (196 of them shared, x 3) = 872;
 // search.hpp decides which are run, none is estimated. Not searched yet: other placements than
 // the folded pipeline, the order of tasks of one priority on a shared processor (F before B, the
 // order they are spawned in), crossbar settings other than the greedy's.
