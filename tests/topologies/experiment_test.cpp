@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -21,7 +23,7 @@ namespace fs = std::filesystem;
 // that they can be opened; the runner reads them) and an experiment file written from `experiment`.
 struct Scratch {
     fs::path dir;
-    explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("tsim_topologies_" + name)) {
+    explicit Scratch(const std::string& name) : dir(fs::temp_directory_path() / ("tsim_topologies_" + name + "_" + std::to_string(::getpid()))) {
         fs::remove_all(dir);
         fs::create_directories(dir);
         for (const char* part : {"cpu", "c004", "host"}) write(std::string(part) + ".json", R"({"clock_mhz": 25, "nested": {"x": 1}})");
@@ -72,6 +74,7 @@ TEST_CASE("an experiment reads its variants, platform and mappings", "[experimen
     CHECK(e.trajectory_path == (s.dir / "trajectory.json").string());
     CHECK(e.predictor == tsim::dynamics::Predictor::hold);
     CHECK(e.code.fpu_stack_registers == 3);
+    CHECK(e.code.integer_concurrent_with_fpu);  // the T805 datasheet's concurrent FPU
 }
 
 TEST_CASE("hardware overrides replace existing values and reject unknown ones", "[experiment]") {
