@@ -231,7 +231,7 @@ int explore(const ExploreOptions& o) {
     const std::size_t samples = o.samples == 0 ? e.samples : o.samples;
     const SearchLimits limits{objective, o.budget, o.seed};
     std::unique_ptr<CandidateRecords> records;
-    const auto space = design_space(v.variant, robot.joints(), v.platform.processors.size());
+    const auto space = design_space(v, robot.joints());
     std::size_t simulated = 0;
     RoundEvaluator evaluator;
     if (!o.out.empty()) {
