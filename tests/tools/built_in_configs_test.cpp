@@ -1,4 +1,4 @@
-// The shipped configs/ built into tsim (topologies/formats/include/tsim/formats/config_files.hpp, topologies/README.md, "Built-in configs"):
+// The shipped configs/ built into tsim (topologies/formats/include/tsim/formats/config_files.hpp, topologies/formats/README.md, "Built-in configs"):
 // an experiment copied out of the repository runs from any folder and prints what it prints in the
 // repository; files on disk take precedence over the built-in ones.
 #include <catch2/catch.hpp>

@@ -73,7 +73,7 @@ TEST_CASE("a generated pipeline of two Fast9 boards is the hand-written fast9x2 
     CHECK(gen.crossbars_auto == hand.crossbars_auto);
 }
 
-// By hand from the table of topologies/README.md: a pipeline wires node i's link 2 to node i+1's
+// By hand from the table of topologies/formats/README.md: a pipeline wires node i's link 2 to node i+1's
 // link 1, a ring adds the last node's link 2 to node 0's link 1; the default ports make link 1
 // T0.1 (pipe head) and link 2 T8.2 (pipe tail).
 TEST_CASE("generated networks of boards are cabled through the ports as the topology wires its nodes", "[platform][generate][boards]") {

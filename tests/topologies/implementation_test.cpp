@@ -1,4 +1,4 @@
-// The implementation choice (topologies/README.md, "The implementation"): the paper's one general
+// The implementation choice (topologies/runner/README.md, "The implementation"): the paper's one general
 // routine on every link, or code specialised to each link. Both compute the same torques; only
 // the compute times, measured by the runner from the simulated events, differ.
 #include <catch2/catch.hpp>

@@ -278,7 +278,7 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
         "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
         "Not searched yet: placements other than the folded pipeline, other crossbar settings than the greedy's\n"
-        "(topologies/README.md, \"Design-space exploration\").\n"
+        "(topologies/explore/README.md, \"Design-space exploration\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();
@@ -297,7 +297,7 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
                                           "e.g. variants.1.platform=fast9x3 (the prediction entry of the default job on three boards)");
     cmd->add_option("--shard", o->shard, "k/n: simulate only the candidates whose index i in the design space has i % n == k - 1,\n"
                                          "keeping them in --out DIR; a shard stops at the first round that needs another's results\n"
-                                         "(topologies/README.md, \"Resuming and sharding\")");
+                                         "(topologies/explore/README.md, \"Resuming and sharding\")");
     cmd->callback([&runner, o] { runner = [o] { return explore(*o); }; });
 }
 

@@ -64,7 +64,7 @@ std::string output_path(const std::string& path, const VariantRun& r, std::size_
 
 // A deadlock (SimulatedDeadlock) leaves through main, which reports it with exit code 3.
 int run(const RunOptions& o) {
-    // On disk, or else among the built-in configs (topologies/README.md, "Built-in configs").
+    // On disk, or else among the built-in configs (topologies/formats/README.md, "Built-in configs").
     const std::string file = locate("", o.experiment);
     nlohmann::json document = load_json_file(file);
     for (const auto& s : o.settings) {

@@ -52,7 +52,7 @@ std::string describe(const Platform& p) {
     return out;
 }
 
-// The built-in files among `paths` (topologies/README.md, "Built-in configs"), once each, in order.
+// The built-in files among `paths` (topologies/formats/README.md, "Built-in configs"), once each, in order.
 std::string built_in_line(const std::vector<std::string>& paths) {
     std::vector<std::string> seen;
     for (const auto& p : paths)

@@ -21,10 +21,10 @@ struct Wire {
 
 struct Shape {
     std::size_t nodes = 0;
-    std::vector<Wire> wires;  // in the order topologies/README.md's table gives them
+    std::vector<Wire> wires;  // in the order topologies/formats/README.md's table gives them
 };
 
-// Reads "topology" and its size keys from a "generate" object (topologies/README.md, "Generated
+// Reads "topology" and its size keys from a "generate" object (topologies/formats/README.md, "Generated
 // platforms"), each node having `links` links; errors call a node `node` ("transputer") and what
 // gives its links `holder` ("the part").
 Shape read_shape(const JsonReader& generate, int links, std::string_view node, std::string_view holder);

@@ -10,7 +10,7 @@ using dynamics::OpGraph;
 using dynamics::OpKind;
 using dynamics::OpNode;
 
-// Workspace words holding the task's pointers; temporaries follow them (topologies/README.md,
+// Workspace words holding the task's pointers; temporaries follow them (topologies/runner/README.md,
 // "Task code"): the message buffers in, the link's constant record, the message buffers out.
 constexpr std::int64_t inputs_pointer = 1, constants_pointer = 2, outputs_pointer = 3, first_temporary = 4;
 

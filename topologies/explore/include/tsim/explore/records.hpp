@@ -1,6 +1,6 @@
 #pragma once
 // `tsim explore --out DIR` keeps every candidate it simulates as one line of a records file in
-// DIR, so that an interrupted search resumes and shards can share their work (topologies/README.md,
+// DIR, so that an interrupted search resumes and shards can share their work (topologies/explore/README.md,
 // "Resuming and sharding"). A records file is JSON lines:
 //     {"tsim_explore_records":1,"experiment":"...","fingerprint":"...","variant":"prediction",...}
 //     {"index":17,"processors":3,"start":0,"buffering":"double","run":{"processors":3,"period_ps":...}}

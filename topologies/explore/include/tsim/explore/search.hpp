@@ -3,7 +3,7 @@
 // (design_space.hpp) are simulated, within a budget of runs, and the Pareto front of what ran.
 //
 // Exhaustive when the space has at most `budget` candidates: every candidate is run, the front
-// and the best are exact for the space. Beyond it, a seeded local search (topologies/README.md,
+// and the best are exact for the space. Beyond it, a seeded local search (topologies/explore/README.md,
 // "tsim explore"), in rounds whose candidates depend only on the results of earlier rounds (so
 // the result is the same whatever the threads):
 //   1. the candidates of the variant's own layout (P = the processors it needs, from the host's

@@ -2,7 +2,7 @@
 // The shipped configs/ built into tsim (hardware files, the code model, boards, platforms, robots,
 // trajectories, experiments; the build generates the table from configs/, which stays the one
 // source), and where a file that another file names is found: on disk first, then built in.
-// topologies/README.md, "Built-in configs" states the rule for users.
+// topologies/formats/README.md, "Built-in configs" states the rule for users.
 //
 // A built-in file's path is "[built-in]/configs/" and its path under configs/, e.g.
 // "[built-in]/configs/hardware/t805.json"; errors in it name that path. load_json_file and

@@ -31,7 +31,7 @@ std::string_view to_string(Precision precision);
 // paper's Table 2 times the scalar's size.
 constexpr std::size_t scalar_bytes(Precision precision) { return precision == Precision::single ? sizeof(float) : sizeof(double); }
 
-// Which task code runs (topologies/README.md, "The implementation"): the paper's one general
+// Which task code runs (topologies/runner/README.md, "The implementation"): the paper's one general
 // routine on every processor, in which every operation of the general link executes, or code
 // specialised to each link, in which the operations on its known zero and +-1 parameters fold away.
 enum class Implementation { general, specialised };

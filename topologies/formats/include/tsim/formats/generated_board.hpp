@@ -2,7 +2,7 @@
 // A platform's "generate" object: a regular network of identical transputers (pipeline, ring,
 // ladder, mesh, torus, hypercube, tree) built as one board of transputers T0..T(n-1) with the
 // wires the topology asks for and the host adapter on a chosen node's first free link, so that a
-// generated platform is a platform like any other afterwards (topologies/README.md, "Generated
+// generated platform is a platform like any other afterwards (topologies/formats/README.md, "Generated
 // platforms", gives each topology's wiring). Sizes up to max_generated_transputers.
 #include <cstddef>
 

@@ -58,7 +58,7 @@ struct MappingSpec {
     std::vector<MappingEntry> entries;
     Buffering buffering = Buffering::single;
     // The wavefront's queues of messages to the backward tasks: how many messages each holds
-    // ("queue_slots"); without it, B_i's queues hold N - i + 1 (topologies/README.md).
+    // ("queue_slots"); without it, B_i's queues hold N - i + 1 (topologies/formats/README.md).
     std::optional<std::size_t> queue_slots = std::nullopt;
 };
 

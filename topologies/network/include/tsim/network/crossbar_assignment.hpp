@@ -4,7 +4,7 @@
 // not configure its C004s ("c004": "auto", the default) gets, for a generated mapping, the
 // connections that give the heaviest messages direct links.
 //
-// The algorithm is greedy, heaviest first (topologies/README.md, "C004 connections made for the
+// The algorithm is greedy, heaviest first (topologies/formats/README.md, "C004 connections made for the
 // program"): the demand between two processors is the bytes per sample of every message between
 // them, either way; pairs are taken by decreasing demand (ties: the pair whose first message comes
 // first in task_messages order), and a pair not yet joined by any link gets a C004 connection when

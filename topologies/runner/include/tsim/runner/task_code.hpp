@@ -1,7 +1,7 @@
 #pragma once
 // The T805 code of a task, generated from its operation graph (dynamics/operation_graph.hpp) as a
 // compiler of the time would emit it, and timed with the CPU's instruction table
-// (configs/hardware/t805.json). topologies/README.md, "Task code", describes the rules.
+// (configs/hardware/t805.json). topologies/runner/README.md, "Task code", describes the rules.
 #include <array>
 #include <cstddef>
 #include <cstdint>
