@@ -100,3 +100,24 @@ TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under ts
         CHECK(report["latency_s"] == found["best"]["latency_s"]);
     }
 }
+
+TEST_CASE("a best on a generated network of boards runs under tsim run with exactly the period explore found",
+          "[explore][tools]") {
+    const ScratchDir s("explore_generated_boards");
+    // The default job's prediction version on fast9x3, a pipeline of three Fast9s generated from
+    // the board ("generate" with "board"): the best uses boards a and b with C004 connections made
+    // for it, which the written platform (listed boards, the cable between them, the crossbar
+    // settings) must keep, so that tsim run routes as the candidate ran.
+    const std::string dir = s / "best";
+    const json found = json::parse(run_ok(s, {"explore", experiment, "--set", "variants.1.platform=fast9x3", "--budget", "5",
+                                              "--samples", "6", "--jobs", "1", "--out", dir, "--format", "json"}));
+    const json platform = json::parse(std::ifstream(dir + "/platform.json"));
+    CHECK_FALSE(platform.contains("generate"));
+    CHECK(platform["boards"].size() == found["best"]["boards"].size());
+    CHECK(platform["c004"].is_array());
+    CHECK_FALSE(found["best"]["c004_connections"].empty());
+    const json ran = json::parse(run_ok(s, {"run", dir + "/experiment.json", "--samples", "6", "--format", "json"}));
+    REQUIRE(ran["variants"].size() == 1);
+    CHECK(ran["variants"][0]["free_running"]["period_s"] == found["best"]["period_s"]);
+    CHECK(ran["variants"][0]["free_running"]["latency_s"] == found["best"]["latency_s"]);
+}

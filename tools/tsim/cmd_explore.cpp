@@ -82,7 +82,7 @@ Feeding feeding_option(const std::string& name) {
 }
 
 // --out DIR checked before the search (so a bad folder fails at once, not after every run): an
-// existing writable folder, or a path whose parent is one (the folder is made after the search).
+// existing writable folder, or a path whose parent is one (the folder is made before the search, for the records).
 void check_out_dir(const std::string& dir) {
     std::error_code ec;
     const fs::path path(dir);
@@ -277,8 +277,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
         "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
-        "Not searched yet: placements other than the folded pipeline, other crossbar settings than the greedy's\n"
-        "(topologies/explore/README.md, \"Design-space exploration\").\n"
+        "Not searched yet: placements other than the folded pipeline, other crossbar settings than the greedy's,\n"
+        "the order of tasks of one priority on a shared processor (topologies/explore/README.md, \"The design space\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();

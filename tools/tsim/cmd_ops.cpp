@@ -200,7 +200,7 @@ void register_ops(CLI::App& app, CommandRunner& runner) {
         ->check(CLI::IsMember({"hold", "linear"}))
         ->capture_default_str();
     cmd->add_flag("--cycles", o->cycles.enabled,
-                  "also the processor cycles of the generated T805 code, per Table 1 row and instruction class");
+                  "also the processor cycles of the generated T805 code, per Table 1 row and instruction class, and the integer cycles hidden under the FPU's arithmetic");
     cmd->add_option("--cpu", o->cycles.cpu, "CPU parameter file for --cycles")->capture_default_str();
     cmd->add_option("--code-model", o->cycles.code_model, "code generator's parameter file for --cycles")->capture_default_str();
     cmd->add_option("--precision", o->cycles.precision, "floating-point precision for --cycles")

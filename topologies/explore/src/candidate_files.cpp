@@ -51,9 +51,50 @@ json crossbar_settings(const Platform& p) {
     return out;
 }
 
+// "a.T8.2": a port's processor and link.
+std::string port_name(const Platform& p, const Port& port) {
+    return fmt::format("{}.{}", p.processors.at(port.node).name, port.link);
+}
+
+// A network of boards generated from "generate" (formats/generated_boards.hpp), written out as the
+// listed platform it is: its boards as the candidate has them (perhaps fewer than generated, the
+// nearest the host: board_subset.hpp), the cables between them, the host's board, the link speeds.
+// Reading it gives the same processors, wires and cables in the same order, so the crossbar
+// settings written next route as the candidate ran.
+json listed_document(const json& generated, const Platform& p) {
+    json doc = {{"kind", "platform"}, {"name", generated.value("name", p.name)}, {"boards", json::array()},
+                {"cables", json::array()}};
+    if (generated.contains("description")) doc["description"] = generated["description"];
+    for (const auto& b : p.boards) doc["boards"].push_back({{"name", b.instance}, {"board", b.board.name}});
+    for (const auto& c : p.connections) {
+        if (c.kind == ConnectionKind::cable) doc["cables"].push_back({{"from", port_name(p, c.a)}, {"to", port_name(p, c.b)}});
+        if (c.kind == ConnectionKind::host) {
+            const std::size_t node = c.a.node == p.host_node() ? c.b.node : c.a.node;
+            doc["host"] = {{"board", p.boards.at(p.processors.at(node).board).instance}};
+        }
+    }
+    if (generated.contains("link_speed_mbit_s")) doc["link_speed_mbit_s"] = generated["link_speed_mbit_s"];
+    if (generated.contains("link_speeds")) {
+        // Those of the boards kept: a speed names "instance.Tn.link".
+        json speeds = json::array();
+        for (const auto& s : generated["link_speeds"]) {
+            const std::string link = s.at("link").get<std::string>();
+            const std::string instance = link.substr(0, link.find('.'));
+            if (std::any_of(p.boards.begin(), p.boards.end(), [&](const PlatformBoard& b) { return b.instance == instance; }))
+                speeds.push_back(s);
+        }
+        doc["link_speeds"] = std::move(speeds);
+    }
+    return doc;
+}
+
 json platform_document(const Platform& p) {
     json doc = document_at(p.where);
-    if (doc.contains("generate")) return doc;  // no boards to inline, no C004
+    if (doc.contains("generate")) {
+        const auto& g = doc["generate"];
+        if (!g.contains("board")) return doc;  // a network of single T805s: no boards to inline, no C004
+        doc = listed_document(doc, p);
+    }
     doc = first_boards_document(doc, p);       // the boards the candidate has (board_subset.hpp)
     for (std::size_t i = 0; i < p.boards.size(); ++i)
         if (doc["boards"][i]["board"].is_string()) doc["boards"][i]["board"] = document_at(p.boards[i].board.where);
