@@ -61,4 +61,12 @@ inline TsimOutcome run_tsim(const std::vector<std::string>& args, const std::fil
     return o;
 }
 
+// The standard output of a tsim run that must succeed (its stderr shown if it does not).
+inline std::string run_tsim_ok(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+    const auto o = run_tsim(args, scratch);
+    INFO("stderr: " << o.stderr_text);
+    REQUIRE(o.code == 0);
+    return o.stdout_text;
+}
+
 }  // namespace tsim::test

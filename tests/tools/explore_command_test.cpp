@@ -21,12 +21,7 @@ using tsim::test::ScratchDir;
 
 const std::string experiment = std::string(TSIM_SOURCE_DIR) + "/configs/experiments/fast9_puma560.json";
 
-std::string run_ok(const ScratchDir& s, const std::vector<std::string>& args) {
-    const auto o = tsim::test::run_tsim(args, s.dir);
-    INFO("stderr: " << o.stderr_text);
-    REQUIRE(o.code == 0);
-    return o.stdout_text;
-}
+std::string run_ok(const ScratchDir& s, const std::vector<std::string>& args) { return tsim::test::run_tsim_ok(args, s.dir); }
 
 }  // namespace
 
