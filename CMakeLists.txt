@@ -15,6 +15,7 @@ option(TSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(TSIM_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
 option(TSIM_TESTS "Build the Catch2 test suite" ON)
 option(TSIM_BENCHMARKS "Build the benchmarks (Google Benchmark, KDL, SimGrid peers)" ON)
+option(TSIM_SKIP_SLOW_TESTS "Leave the Catch2 cases tagged [slow] out of ctest (the sanitizer pass)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(TSIM_SANITIZE OR TSIM_FUZZ)

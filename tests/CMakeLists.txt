@@ -13,7 +13,12 @@ function(tsim_add_test name)
   target_compile_definitions(${name} PRIVATE TSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # tests/support/: helpers shared by the areas' tests.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # The sanitizer pass (tools/dev.sh) leaves out the cases tagged [slow] (tests/README.md).
+  if(TSIM_SKIP_SLOW_TESTS)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "~[slow]")
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
 endfunction()
 
 add_subdirectory(sim)

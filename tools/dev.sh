@@ -105,11 +105,12 @@ run_tests() {
 # The robustness build (issue 6): clang 14 with ASan + UBSan and libFuzzer's coverage
 # instrumentation, in which both the test suite and the fuzz harnesses run, so one build serves
 # both passes. -O0: a third of the -O3 compile time, and the sanitizers' checks do not depend on
-# optimisation; line tables only, for file:line in reports.
+# optimisation; line tables only, for file:line in reports. The Catch2 cases tagged [slow] are left
+# out of this tree's ctest: they run 30 to 80 times longer than in Release (tests/README.md).
 CHECK_DIR="${BUILD_DIR}-check"
 checked_build() {
   configure "$CHECK_DIR" -DCMAKE_CXX_COMPILER=clang++-14 -DTSIM_FUZZ=ON -DTSIM_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -gline-tables-only"
+    -DTSIM_SKIP_SLOW_TESTS=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -gline-tables-only"
   cmake --build "$CHECK_DIR" -j "$JOBS" --target all fuzzers
 }
 

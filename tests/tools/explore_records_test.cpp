@@ -85,7 +85,7 @@ TEST_CASE("an interrupted explore resumes from its records with byte-identical o
     CHECK(read_file(dir + "/explore-records.jsonl") == records);
 }
 
-TEST_CASE("a resumed explore takes recorded candidates from the records instead of simulating them", "[explore][tools]") {
+TEST_CASE("a resumed explore takes recorded candidates from the records instead of simulating them", "[explore][tools][slow]") {
     const ScratchDir s("explore_recorded");
     const std::string dir = s / "out";
     const json found = json::parse(run_ok(s, with(exhaustive_args, {"--out", dir, "--format", "json"})));
@@ -140,7 +140,7 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
     }
 }
 
-TEST_CASE("shards of an exhaustive explore split the space by index and merge into the unsharded result", "[explore][tools]") {
+TEST_CASE("shards of an exhaustive explore split the space by index and merge into the unsharded result", "[explore][tools][slow]") {
     const ScratchDir s("explore_shards");
     const std::string whole = s / "whole", shared = s / "shared";
     const std::string expected = run_ok(s, with(exhaustive_args, {"--out", whole}));

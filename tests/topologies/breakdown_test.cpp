@@ -52,7 +52,7 @@ TEST_CASE("every shipped experiment's breakdown has non-negative CPU terms that 
     }
 }
 
-TEST_CASE("generated mappings of 1 to 12 joints have non-negative CPU terms that fit in the period", "[breakdown]") {
+TEST_CASE("generated mappings of 1 to 12 joints have non-negative CPU terms that fit in the period", "[breakdown][slow]") {
     for (std::size_t n = 1; n <= 12; ++n) {
         for (const char* buffering : {"single", "double"}) {
             nlohmann::json changes = general_arm(n, "breakdown");

@@ -33,7 +33,7 @@ constexpr std::size_t samples = 20;
 
 }  // namespace
 
-TEST_CASE("a space within the budget is searched exhaustively", "[explore]") {
+TEST_CASE("a space within the budget is searched exhaustively", "[explore][slow]") {
     const Setup s;
     // On one Fast9: 2 x (9 + 8 + ... + 4) = 78 placements, each with F_i and B_i sharing a
     // processor, so each at three priorities: 234 candidates.
@@ -69,7 +69,7 @@ TEST_CASE("beyond the budget the search runs exactly the budget, the variant's o
     CHECK(one.front == two.front);
 }
 
-TEST_CASE("the best of the search is the smallest objective among the candidates that ran", "[explore]") {
+TEST_CASE("the best of the search is the smallest objective among the candidates that ran", "[explore][slow]") {
     const Setup s;
     for (const Objective objective : {Objective::period, Objective::latency}) {
         const auto r = search({s.experiment, s.prediction(), s.robot, s.hardware, samples, Feeding::free_running, 2}, {objective, 200, 1});

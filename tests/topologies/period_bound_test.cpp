@@ -22,7 +22,7 @@ Experiment shipped(const std::string& name, int link_speed) {
 
 // The bound is a long-run bound; the period is measured over a steady window of whole cycles, so
 // no tolerance: a period below the bound would be a wrong bound (or a wrong measurement).
-TEST_CASE("the lower bound is never above the simulated period", "[bound][runner]") {
+TEST_CASE("the lower bound is never above the simulated period", "[bound][runner][slow]") {
     for (const std::string name : {"fast9_puma560", "fast9_puma560_buffering", "fast9_puma560_wavefront"})
         for (const int speed : {5, 20})
             for (const Feeding feeding : {Feeding::host_fed, Feeding::free_running}) {

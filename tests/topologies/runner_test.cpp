@@ -231,7 +231,7 @@ TEST_CASE("free running, no byte crosses the host link and no process runs on th
     }
 }
 
-TEST_CASE("the start-up is a property of the run's beginning: a longer run finds the same one", "[runner]") {
+TEST_CASE("the start-up is a property of the run's beginning: a longer run finds the same one", "[runner][slow]") {
     // The first samples' events do not depend on how many follow, so the start-up, found from the
     // steady window's repeating pattern, must come out the same for 60 and 80 samples. With the
     // generated code's compute times 60 are enough for every variant of the default job to
@@ -369,7 +369,7 @@ TEST_CASE("in steady state the wavefront's period is never below max over i of t
     }
 }
 
-TEST_CASE("the wavefront's settled host-fed period does not depend on the run length", "[runner]") {
+TEST_CASE("the wavefront's settled host-fed period does not depend on the run length", "[runner][slow]") {
     // Fed by the host, the wavefront's intervals repeat with a cycle of two samples; its latency
     // holds about nine periods, and the samples still in flight when the input stops complete
     // faster. A window that took them in crept up with the run length (with the earlier host
