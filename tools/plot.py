@@ -295,20 +295,25 @@ BOARD_STYLE = {1: ("tab:orange", "^", 6.0, "-", -0.2), 2: ("tab:blue", "s", 3.0,
 
 
 def variant_entry(experiment, variant):
-    """The index of `variant` in the experiment's "variants" (a name or {"variant": name, ...})."""
+    """The index of `variant` in the experiment's "variants" (a name or {"variant": name, ...}), and
+    whether it is an object (then --set can change its platform alone)."""
     with open(experiment) as f:
         variants = json.load(f)["variants"]
     for k, v in enumerate(variants):
         if (v if isinstance(v, str) else v.get("variant")) == variant:
-            return k
+            return k, isinstance(v, dict)
     sys.exit(f"plot.py: {experiment}: no {variant} variant")
 
 
 def explore_json(args, boards, feeding, entry):
-    """One `tsim explore --format json` of the variant on fast9xN (its entry's platform set with --set)."""
+    """One `tsim explore --format json` of the variant on fast9xN (its entry's platform set with --set;
+    an entry that is a bare name becomes an object naming the platform)."""
+    index, is_object = entry
+    platform = f"fast9x{boards}"
+    edit = (f"variants.{index}.platform={platform}" if is_object
+            else f"variants.{index}=" + json.dumps({"variant": args.variant, "platform": platform}))
     command = [args.tsim, "explore", args.experiment, "--variant", args.variant, "--feeding", feeding,
-               "--budget", str(args.budget), "--jobs", str(args.jobs), "--format", "json",
-               "--set", f"variants.{entry}.platform=fast9x{boards}"]
+               "--budget", str(args.budget), "--jobs", str(args.jobs), "--format", "json", "--set", edit]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"plot.py: {' '.join(command)}: {done.stderr.strip()}")
@@ -323,10 +328,12 @@ def plot_fronts(args):
     began = time.monotonic()
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharey=False)
     for ax, feeding in zip(axes, ("host_fed", "free_running")):
+        most = 1
         for boards in args.boards:
             found = explore_json(args, boards, feeding, entry)
             color, marker, width, style, shift = BOARD_STYLE.get(boards, ("tab:gray", "D", 1.0, ":", 0.0))
             ran = [c for c in found["candidates"] if not c.get("deadlock")]
+            most = max([most] + [c["processors"] for c in found["candidates"]])
             ax.scatter([c["processors"] + shift for c in ran], [c["period_s"] * 1e6 for c in ran], s=7, color=color,
                        alpha=0.3, lw=0)
             front = found["front"]
@@ -339,7 +346,7 @@ def plot_fronts(args):
         ax.set_yscale("log")
         ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
         ax.yaxis.set_minor_formatter(matplotlib.ticker.ScalarFormatter())
-        ax.set_xticks(range(1, 13))
+        ax.set_xticks(range(1, most + 1))
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     save(fig, args.out)

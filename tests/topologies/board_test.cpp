@@ -46,6 +46,9 @@ TEST_CASE("the shipped Fast9 board is nine transputers chained by links 2 to 1",
     // Every link is used once: 8 wires take 16 links, the host one, the C004 the other 17 of 36
     // minus the two free pipeline ends.
     CHECK(b.c004->links.size() == 9 * 4 - 16 - 1 - 2);
+    // The two free pipeline ends are the cable ports: node link 1 the pipe head, 2 the pipe tail.
+    REQUIRE(b.cable_ports);
+    CHECK(b.cable_ports->links == std::vector<std::optional<LinkEnd>>{std::nullopt, LinkEnd{"T0", 1}, LinkEnd{"T8", 2}});
 }
 
 TEST_CASE("the shipped B008-like board has ten slots in a pipeline", "[board]") {
@@ -54,6 +57,18 @@ TEST_CASE("the shipped B008-like board has ten slots in a pipeline", "[board]") 
     const Board b = read_board(JsonReader(json, path));
     CHECK(b.transputers.size() == 10);
     CHECK(b.wires.size() == 9);
+    REQUIRE(b.cable_ports);
+    CHECK(b.cable_ports->links == std::vector<std::optional<LinkEnd>>{std::nullopt, LinkEnd{"T0", 1}, LinkEnd{"T9", 2}});
+}
+
+TEST_CASE("a cable port must be a free link of the board", "[board][errors]") {
+    CHECK(board_error(small_board({{"cable_ports", {{"links", {nullptr, "T0.1", "T1.2"}}}}})) ==
+          "b.json: /cable_ports/links/2: link T1.2 used twice: it is already used by the wire at b.json: /wires/1/from");
+    CHECK(board_error(small_board({{"cable_ports", {{"links", {"T3.1"}}}}})) ==
+          "b.json: /cable_ports/links/0: no transputer named \"T3\" on board \"tiny\"");
+    CHECK(board_error(small_board({{"cable_ports", {{"links", nlohmann::json::array()}}}})) ==
+          "b.json: /cable_ports/links: a board's cable ports need at least one entry");
+    CHECK(read_board(JsonReader(small_board({{"cable_ports", {{"links", {nullptr, "T0.1", "T2.2"}}}}}), "b.json")).cable_ports);
 }
 
 TEST_CASE("a link used by two wires is an error at the second use, naming the first", "[board][errors]") {

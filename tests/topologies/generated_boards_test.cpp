@@ -33,6 +33,13 @@ std::string boards_error(const nlohmann::json& generate) {
 }
 
 // "a.T8.2-b.T0.1" for each cable, in the platform's order.
+// An inline board of two transputers that names no cable ports.
+nlohmann::json duo_board() {
+    return {{"name", "duo"}, {"part", {{"name", "IMS T805"}, {"links", 4}}},
+            {"transputers", {{{"name", "T0"}, {"memory_kib", 1024}}, {{"name", "T1"}, {"memory_kib", 1024}}}},
+            {"wires", {{{"from", "T0.2"}, {"to", "T1.1"}}}}};
+}
+
 std::vector<std::string> cables(const Platform& p) {
     std::vector<std::string> out;
     for (const auto& c : p.connections)
@@ -74,8 +81,8 @@ TEST_CASE("a generated pipeline of two Fast9 boards is the hand-written fast9x2 
 }
 
 // By hand from the table of topologies/formats/README.md: a pipeline wires node i's link 2 to node i+1's
-// link 1, a ring adds the last node's link 2 to node 0's link 1; the default ports make link 1
-// T0.1 (pipe head) and link 2 T8.2 (pipe tail).
+// link 1, a ring adds the last node's link 2 to node 0's link 1; the boards' "cable_ports" make
+// link 1 T0.1 (pipe head) and link 2 T8.2 (pipe tail) of the Fast9, T0.1 and T9.2 of the B008.
 TEST_CASE("generated networks of boards are cabled through the ports as the topology wires its nodes", "[platform][generate][boards]") {
     const Platform three = from_file("configs/boards/fast9x3.json");
     CHECK(three.processors.size() == 27);
@@ -93,9 +100,7 @@ TEST_CASE("generated networks of boards are cabled through the ports as the topo
     // A 2 x 2 mesh of boards whose ports name link 0 (north) T0.3, 1 (west) T0.1, 2 (east) T1.2,
     // 3 (south) T1.3 of an inline two-transputer board: node r*2+c's east to its neighbour's west,
     // its south to the next row's north.
-    const nlohmann::json duo = {{"name", "duo"}, {"part", {{"name", "IMS T805"}, {"links", 4}}},
-                                {"transputers", {{{"name", "T0"}, {"memory_kib", 1024}}, {{"name", "T1"}, {"memory_kib", 1024}}}},
-                                {"wires", {{{"from", "T0.2"}, {"to", "T1.1"}}}}};
+    const nlohmann::json duo = duo_board();
     const Platform mesh = of_boards({{"topology", "mesh"}, {"rows", 2}, {"columns", 2}, {"board", duo},
                                      {"ports", {"T0.3", "T0.1", "T1.2", "T1.3"}}, {"host", false}});
     CHECK(mesh.processors.size() == 8);
@@ -120,15 +125,18 @@ TEST_CASE("C004 settings of a generated network of boards name its instances", "
 
 TEST_CASE("bad generated networks of boards are errors at their member", "[platform][generate][boards][errors]") {
     CHECK(boards_error({{"topology", "ladder"}, {"board", "fast9"}, {"rungs", 2}}) ==
-          "p.json: /generate/topology: a ladder uses links 0 to 3: the default \"ports\" (1 the pipe head, 2 the pipe "
-          "tail) has 3");
+          "p.json: /generate/topology: a ladder uses links 0 to 3: board fast9's \"cable_ports\" (node links 1 T0.1, 2 "
+          "T8.2) has 3");
     CHECK(boards_error({{"topology", "hypercube"}, {"board", "fast9"}, {"dimension", 1}}) ==
-          "p.json: /generate: the hypercube cables each board's link 0, which \"ports\" does not name (by default only 1, "
-          "the pipe head, and 2, the pipe tail: give \"ports\")");
+          "p.json: /generate: the hypercube cables each board's link 0, which board fast9's \"cable_ports\" (node links "
+          "1 T0.1, 2 T8.2) does not name: give \"ports\"");
     CHECK(boards_error({{"topology", "ring"}, {"board", "fast9"}, {"nodes", 3}, {"ports", {nullptr, "T0.1", "T4.3"}}}).find(
               "p.json: /generate/ports/2: link a.T4.3 used twice: it is already used by the C004 port at ") == 0);
     CHECK(boards_error({{"topology", "pipeline"}, {"board", "fast9"}, {"nodes", 2}, {"ports", {nullptr, "T9.1", "T8.2"}}}) ==
-          "p.json: /generate/ports/1: board fast9 has no transputer \"T9\"");
+          "p.json: /generate/ports/1: no transputer named \"T9\" on board \"fast9\"");
+    // The inline board names no cable ports, so the topology needs "ports".
+    CHECK(boards_error({{"topology", "pipeline"}, {"board", duo_board()}, {"nodes", 2}}) ==
+          "p.json: /generate: board duo names no \"cable_ports\": give \"ports\"");
     CHECK(boards_error({{"topology", "pipeline"}, {"board", "fast9"}, {"nodes", 456}}) ==
           "p.json: /generate/board: 456 boards of 9 transputers make 4104: a generated platform has at most 4096");
     CHECK(boards_error({{"topology", "pipeline"}, {"board", "fast9"}, {"nodes", 2}, {"host", {{"node", 2}}}}) ==

@@ -8,10 +8,7 @@
 
 namespace tsim::topologies {
 
-namespace {
-
-// A link end on this board, checked against its transputers and their link count.
-LinkEnd board_link(const Board& board, const JsonReader& r) {
+LinkEnd read_board_link(const Board& board, const JsonReader& r) {
     LinkEnd end = read_link_end(r);
     if (!board.find(end.processor))
         throw r.error(fmt::format("no transputer named \"{}\" on board \"{}\"", end.processor, board.name));
@@ -20,8 +17,6 @@ LinkEnd board_link(const Board& board, const JsonReader& r) {
                                   board.links_per_transputer - 1, end.link));
     return end;
 }
-
-}  // namespace
 
 std::optional<std::size_t> Board::find(std::string_view transputer) const {
     for (std::size_t i = 0; i < transputers.size(); ++i)
@@ -65,7 +60,7 @@ Board read_board(const JsonReader& r) {
     if (auto wires = r.find("wires")) {
         for (const auto& w : wires->as_array()) {
             allow_notes(w);
-            BoardWire wire{board_link(board, w.at("from")), board_link(board, w.at("to")), Location::of(w)};
+            BoardWire wire{read_board_link(board, w.at("from")), read_board_link(board, w.at("to")), Location::of(w)};
             if (wire.from == wire.to) throw w.error_at("to", fmt::format("link {} wired to itself", to_string(wire.to)));
             usage.take(wire.from, Location::of(w.at("from")), "wire");
             usage.take(wire.to, Location::of(w.at("to")), "wire");
@@ -81,7 +76,7 @@ Board read_board(const JsonReader& r) {
         if (static_cast<long long>(links.size()) > xbar.ports)
             throw c004->error_at("links", fmt::format("{} links wired to a crossbar of {} ports", links.size(), xbar.ports));
         for (const auto& l : links) {
-            LinkEnd end = board_link(board, l);
+            LinkEnd end = read_board_link(board, l);
             usage.take(end, Location::of(l), "C004 port");
             xbar.links.push_back(std::move(end));
             xbar.link_where.push_back(Location::of(l));
@@ -91,10 +86,27 @@ Board read_board(const JsonReader& r) {
     }
     if (auto host = r.find("host")) {
         allow_notes(*host);
-        BoardHost h{board_link(board, host->at("link")), host->string("adapter"), Location::of(*host)};
+        BoardHost h{read_board_link(board, host->at("link")), host->string("adapter"), Location::of(*host)};
         usage.take(h.link, Location::of(host->at("link")), "host adapter");
         host->finish();
         board.host = std::move(h);
+    }
+    if (auto cable = r.find("cable_ports")) {
+        allow_notes(*cable);
+        const JsonReader links = cable->at("links");
+        BoardCablePorts ports{{}, Location::of(links)};
+        for (const auto& entry : links.as_array()) {
+            if (entry.value().is_null()) {
+                ports.links.emplace_back();
+                continue;
+            }
+            LinkEnd end = read_board_link(board, entry);
+            usage.take(end, Location::of(entry), "cable port");
+            ports.links.push_back(std::move(end));
+        }
+        if (ports.links.empty()) throw links.error("a board's cable ports need at least one entry");
+        cable->finish();
+        board.cable_ports = std::move(ports);
     }
     r.finish();
     return board;

@@ -15,16 +15,16 @@ struct Ports {
     bool given = false;
 };
 
-// The default: link 1 the pipe head, link 2 the pipe tail (configs/boards/fast9.json: "T0 link 1
-// (pipe head) and T8 link 2 (pipe tail) are left free for cables to other boards"; the B008's
-// TRAM pipeline likewise).
+// Without "ports" the board's own "cable_ports" (configs/boards/fast9.json: T0 link 1, the pipe
+// head, and T8 link 2, the pipe tail, are left free for cables to other boards).
 Ports read_ports(const JsonReader& g, const Board& board) {
     Ports p;
     const auto given = g.find("ports");
     if (!given) {
-        const Location here = Location::of(g);
-        p.links = {std::nullopt, LinkEnd{board.transputers.front().name, 1}, LinkEnd{board.transputers.back().name, 2}};
-        p.where = {here, here, here};
+        if (!board.cable_ports)
+            throw g.error(fmt::format("board {} names no \"cable_ports\": give \"ports\"", board.name));
+        p.links = board.cable_ports->links;
+        p.where.assign(p.links.size(), board.cable_ports->where);
         return p;
     }
     p.given = true;
@@ -34,24 +34,27 @@ Ports read_ports(const JsonReader& g, const Board& board) {
             p.links.emplace_back();
             continue;
         }
-        const LinkEnd end = read_link_end(entry);
-        if (!board.find(end.processor))
-            throw entry.error(fmt::format("board {} has no transputer \"{}\"", board.name, end.processor));
-        if (end.link < 0 || end.link >= board.links_per_transputer)
-            throw entry.error(fmt::format("{} has links 0..{}, there is no link {}", end.processor,
-                                          board.links_per_transputer - 1, end.link));
-        p.links.push_back(end);
+        p.links.push_back(read_board_link(board, entry));
     }
     if (p.links.empty()) throw given->error("a board node needs at least one port");
     return p;
 }
 
-const LinkEnd& port(const JsonReader& g, const Ports& p, int link, const std::string& topology) {
+// The node's link `link`, which the topology cables; the message names where the ports came from.
+std::string describe(const Ports& p, const Board& board) {
+    if (p.given) return "\"ports\"";
+    std::string named;
+    for (std::size_t k = 0; k < p.links.size(); ++k)
+        if (p.links[k]) named += fmt::format("{}{} {}", named.empty() ? "" : ", ", k, to_string(*p.links[k]));
+    return fmt::format("board {}'s \"cable_ports\" (node links {})", board.name, named);
+}
+
+const LinkEnd& port(const JsonReader& g, const Ports& p, const Board& board, int link, const std::string& topology) {
     const auto k = static_cast<std::size_t>(link);
-    if (!p.links[k]) {
-        const std::string what = fmt::format("the {} cables each board's link {}, which \"ports\" does not name", topology, link);
-        if (p.given) throw g.at("ports").as_array()[k].error(what);
-        throw g.error(what + " (by default only 1, the pipe head, and 2, the pipe tail: give \"ports\")");
+    if (!p.links[k]) {  // read_shape checked that the topology's links are within the ports
+        const std::string what = fmt::format("the {} cables each board's link {}", topology, link);
+        if (p.given) throw g.at("ports").as_array()[k].error(what + ", which \"ports\" does not name");
+        throw g.error(fmt::format("{}, which {} does not name: give \"ports\"", what, describe(p, board)));
     }
     return *p.links[k];
 }
@@ -88,15 +91,15 @@ GeneratedBoards read_generated_boards(const JsonReader& g, const std::function<B
     const Ports ports = read_ports(g, out.board);
     const std::string topology = g.string("topology");
     const Shape shape = read_shape(g, static_cast<int>(ports.links.size()), "board",
-                                   ports.given ? "\"ports\"" : "the default \"ports\" (1 the pipe head, 2 the pipe tail)");
+                                   describe(ports, out.board));
     const auto total = static_cast<long long>(shape.nodes * out.board.transputers.size());
     if (total > max_generated_transputers)
         throw g.error_at("board", fmt::format("{} boards of {} transputers make {}: a generated platform has at most {}", shape.nodes,
                                               out.board.transputers.size(), total, max_generated_transputers));
     for (std::size_t k = 0; k < shape.nodes; ++k) out.instances.push_back(board_instance_name(k));
     for (const Wire& w : shape.wires) {
-        const LinkEnd& from = port(g, ports, w.link_a, topology);
-        const LinkEnd& to = port(g, ports, w.link_b, topology);
+        const LinkEnd& from = port(g, ports, out.board, w.link_a, topology);
+        const LinkEnd& to = port(g, ports, out.board, w.link_b, topology);
         out.cables.push_back({w.a, from, ports.where[static_cast<std::size_t>(w.link_a)], w.b, to,
                               ports.where[static_cast<std::size_t>(w.link_b)]});
     }

@@ -37,6 +37,15 @@ struct BoardHost {
     Location where;
 };
 
+// The board links that a generated network of these boards cables (a platform's "generate" with
+// "board" and no "ports", topologies/formats/README.md): node link k is links[k], if named. They
+// belong in the board's file because which links a board leaves free for cables is a fact of its
+// wiring, stated with the board's source.
+struct BoardCablePorts {
+    std::vector<std::optional<LinkEnd>> links;
+    Location where;
+};
+
 struct Board {
     std::string name;
     Location where;  // the board object (a file's document, or an inline object in a platform)
@@ -46,6 +55,7 @@ struct Board {
     std::vector<BoardWire> wires;
     std::optional<BoardCrossbar> c004;
     std::optional<BoardHost> host;
+    std::optional<BoardCablePorts> cable_ports;
 
     std::optional<std::size_t> find(std::string_view transputer) const;
 };
@@ -54,5 +64,8 @@ struct Board {
 // (by wires, crossbar ports and the host adapter together), no link wired to itself, no more
 // crossbar links than ports.
 Board read_board(const JsonReader& r);
+
+// A link end of `board` ("T0.1"), checked against its transputers and their link count.
+LinkEnd read_board_link(const Board& board, const JsonReader& r);
 
 }  // namespace tsim::topologies

@@ -1,10 +1,10 @@
 #pragma once
 // A platform's "generate" object with a "board": copies of one board (a Fast9, a B008) cabled as
 // a pipeline, ring, ladder, mesh, torus, hypercube or tree (the topologies of generated_board.hpp,
-// whose nodes are here boards). A node's link k is the board link named by "ports"[k]; by default
-// link 1 is the pipe head (the first transputer's link 1) and link 2 the pipe tail (the last
-// transputer's link 2), the links the Fast9 and the B008 leave free for cables (configs/boards/),
-// so that a pipeline of two Fast9s is fast9x2.json: a.T8.2 cabled to b.T0.1. The instances are
+// whose nodes are here boards). A node's link k is the board link named by "ports"[k], by default
+// the board's own "cable_ports" (board.hpp): the Fast9's and the B008's (configs/boards/) make
+// link 1 the pipe head and link 2 the pipe tail, the links they leave free for cables, so that a
+// pipeline of two Fast9s is fast9x2.json: a.T8.2 cabled to b.T0.1. The instances are
 // named a, b, ..., z, aa, ab, ... The platform reader (platform.cpp) wires the boards, then these
 // cables, then the C004 settings ("c004", as for listed boards) and the host.
 #include <cstddef>
