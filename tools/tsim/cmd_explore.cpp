@@ -27,6 +27,7 @@
 #include "tsim/explore/records.hpp"
 #include "tsim/explore/search.hpp"
 #include "tsim/formats/config_files.hpp"
+#include "tsim/formats/fingerprint.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/experiment_runner.hpp"
 
@@ -236,14 +237,16 @@ int explore(const ExploreOptions& o) {
     RoundEvaluator evaluator;
     if (!o.out.empty()) {
         make_out_dir(o.out);
-        const RecordSettings settings{o.experiment, document_fingerprint(document.dump()), o.variant, o.objective, o.feeding,
+        const RecordSettings settings{o.experiment, fingerprint(document.dump()), o.variant, o.objective, o.feeding,
                                       o.budget, o.seed, samples};
         records = std::make_unique<CandidateRecords>(o.out, settings, shard, space);
         evaluator = records_evaluator(*records, shard, 2 * std::size_t{o.jobs}, simulated);
     }
     ProgressBar bar(::isatty(STDERR_FILENO) != 0);
+    // A shard simulates only the candidates of its indices: of the n the search may run, its share.
     const SearchResult result = search({e, v, robot, hardware, samples, feeding, o.jobs}, limits,
-                                       [&bar](std::size_t d, std::size_t n) { bar.update(d, n); }, evaluator);
+                                       [&bar, shard](std::size_t d, std::size_t n) { bar.update(d, std::max(d, shard.size(n))); },
+                                       evaluator);
     bar.finish();
     if (!result.complete) return report_stopped_shard(o, *records, simulated);
     if (result.front.empty())

@@ -104,12 +104,6 @@ void write_all(int fd, const std::string& path, const std::string& text) {
 
 }  // namespace
 
-std::uint64_t document_fingerprint(const std::string& text) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bits
-    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-    return h;
-}
-
 CandidateRecords::CandidateRecords(std::string dir, RecordSettings settings, Shard shard, const std::vector<Candidate>& space)
     : dir_(std::move(dir)), settings_(std::move(settings)), shard_(shard), space_(space),
       own_((fs::path(dir_) / file_name(shard)).string()) {

@@ -11,7 +11,9 @@
 
 #include "tsim/formats/config_files.hpp"
 #include "tsim/formats/experiment.hpp"
+#include "tsim/formats/fingerprint.hpp"
 #include "tsim/formats/link_parameters.hpp"
+#include "sweep_parameters.hpp"
 
 namespace tsim::topologies {
 
@@ -19,89 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// What a named parameter accepts.
-enum class ValueType { positive_number, link_speed, integer, choice, path };
-
-// A named parameter: the values it accepts and the experiment key its value is written to (with
-// apply_setting, as `tsim run --set KEY=VALUE` would).
-struct ParameterKind {
-    std::string_view name;
-    std::string_view column;
-    ValueType type;
-    ParameterRole role;
-    std::string_view key;  // the experiment key it sets; "" for the parameters with their own edit
-    std::string_view meaning;
-    std::array<std::string_view, 4> choices{};  // for ValueType::choice
-    long long lo = 0, hi = 0;                   // for ValueType::integer
-};
-
-constexpr std::string_view set_prefix = "set:";
-
-constexpr ParameterKind kinds[] = {
-    {"link_speed_mbit_s", "link_speed_mbit_s", ValueType::link_speed, ParameterRole::experiment_key, "link_speed_mbit_s",
-     "every link's speed in Mbit/s"},
-    {"clock_mhz", "clock_mhz", ValueType::positive_number, ParameterRole::experiment_key, "overrides.cpu.clock_mhz.value",
-     "the T805 clock in MHz (speed grade)"},
-    {"robot", "robot", ValueType::path, ParameterRole::path, "robot", "the robot file (relative to the sweep file)"},
-    {"trajectory", "trajectory", ValueType::path, ParameterRole::path, "trajectory", "the trajectory file (relative to the sweep file)"},
-    {"dof", "dof", ValueType::integer, ParameterRole::arm, "robot",
-     "a generated arm of N general links, arms/armN.json beside the sweep file, and its motion "
-     "arms/armN_sinusoid.json (sets trajectory too)", {}, 1, 64},
-    {"variant", "variant", ValueType::choice, ParameterRole::variant, "variants",
-     "the one variant run (its entry of the base experiment if it has one, else its generated mapping)",
-     {"sequential", "prediction", "modified", "wavefront"}},
-    {"boards", "boards", ValueType::integer, ParameterRole::boards, "platform",
-     "the platform: N Fast9 boards, the platform named fast9xN (configs/boards/fast9xN.json)", {}, 1, 99},
-    {"precision", "precision", ValueType::choice, ParameterRole::experiment_key, "precision", "float or double", {"float", "double"}},
-    {"memory", "memory", ValueType::choice, ParameterRole::experiment_key, "overrides.cpu.memory_placement.value",
-     "where code and data live: on_chip or external", {"on_chip", "external"}},
-    {"dt", "dt_s", ValueType::positive_number, ParameterRole::experiment_key, "dt_s", "the sample period in seconds"},
-    {"predictor", "predictor", ValueType::choice, ParameterRole::experiment_key, "predictor", "hold or linear", {"hold", "linear"}},
-    {"implementation", "implementation", ValueType::choice, ParameterRole::experiment_key, "implementation",
-     "the task code: general (one routine for every link) or specialised (per link)", {"general", "specialised"}},
-    {"samples", "samples", ValueType::integer, ParameterRole::experiment_key, "samples", "the number of samples", {}, 1, 1'000'000},
-    {"buffering", "buffering", ValueType::choice, ParameterRole::buffering, "variants",
-     "every variant's mapping single- or double-buffered (an inline mapping; after the variant is chosen)",
-     {"single", "double"}},
-    {"feeding", "feeding", ValueType::choice, ParameterRole::feeding, "",
-     "how the samples are fed: host_fed (the paper's scheme) or free_running (no host traffic)",
-     {"host_fed", "free_running"}},
-};
-
-const ParameterKind* find_kind(std::string_view name) {
-    for (const auto& k : kinds)
-        if (k.name == name) return &k;
-    return nullptr;
-}
-
-// The known name closest to a misspelt one (edit distance), for the error message.
-std::string_view closest_name(std::string_view name) {
-    const auto distance = [](std::string_view a, std::string_view b) {
-        std::vector<std::size_t> row(b.size() + 1);
-        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-        for (std::size_t i = 1; i <= a.size(); ++i) {
-            std::size_t diagonal = row[0];
-            row[0] = i;
-            for (std::size_t j = 1; j <= b.size(); ++j) {
-                const std::size_t up = row[j];
-                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-                diagonal = up;
-            }
-        }
-        return row[b.size()];
-    };
-    std::string_view best = kinds[0].name;
-    for (const auto& k : kinds)
-        if (distance(name, k.name) < distance(name, best)) best = k.name;
-    return best;
-}
-
-std::string known_names() {
-    std::string out;
-    for (const auto& k : kinds) out += (out.empty() ? "" : ", ") + std::string(k.name);
-    return out + ", set:KEY";
-}
+using namespace sweep_detail;
 
 std::string relative_to(const std::string& file, const std::string& path) {
     if (fs::path(path).is_absolute()) return path;
@@ -211,16 +131,6 @@ std::vector<std::string> keys_in_file_order(const nlohmann::ordered_json& object
     if (object.is_object())
         for (auto it = object.begin(); it != object.end(); ++it) keys.push_back(it.key());
     return keys;
-}
-
-// FNV-1a, 64 bits: a stable digest of the sweep's definition, the same on every machine.
-std::uint64_t fnv1a(std::string_view text) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (const unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
 }
 
 // Every variant's mapping with this buffering: a bare variant name becomes its entry with the
@@ -374,7 +284,7 @@ std::uint64_t fingerprint_of(const Sweep& s) {
         for (const std::size_t p : a.parameters) axis.push_back({s.parameters[p].name, s.parameters[p].values});
         identity["axes"].push_back(axis);
     }
-    return fnv1a(identity.dump());
+    return fingerprint(identity.dump());
 }
 
 }  // namespace
@@ -414,15 +324,6 @@ Sweep load_sweep(const std::string& path) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     return parse_sweep(buffer.str(), path);
-}
-
-std::string describe_sweep_parameters() {
-    std::string out;
-    for (const auto& k : kinds)
-        out += fmt::format("  {:16} column {:18} {}{}\n", k.name, k.column, k.meaning,
-                           k.key.empty() ? "" : fmt::format(" (sets {})", k.key));
-    out += fmt::format("  {:16} column {:18} {}\n", "set:KEY", "KEY", "any experiment key, as tsim run --set KEY=VALUE");
-    return out;
 }
 
 }  // namespace tsim::topologies

@@ -36,8 +36,6 @@ struct RecordSettings {
     std::size_t samples = 0;
 };
 
-std::uint64_t document_fingerprint(const std::string& text);
-
 class CandidateRecords {
 public:
     // Reads every records file in `dir` (which must exist), each checked to have `settings` and
