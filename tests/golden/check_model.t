@@ -32,7 +32,7 @@ ok   three C004s in a row: published 0.5, simulated 0.5135 ratio (+2.7%, toleran
 ok   interrupt response: published 760, simulated 760 ns (+0.0%, tolerance 5%)
      from a high priority process becoming ready to its running while a low priority process computes, T805-25
      source: IMS T805 datasheet (February 1996), front page features: '760 ns response to interrupts' for the 25 MHz part (https://docslib.org/doc/12384359/32-bit-floating-point-transputer)
-no published figure found: COMSTIME on a real T800 or T805 at a known clock: no published measurement found in the INMOS technical notes, comp.sys.transputer archives, WoTUG pages or occam/KRoC sources searched; the model's COMSTIME is therefore unchecked (sim/README.md, 'COMSTIME comparison')
+no published figure found: COMSTIME on a real T800 or T805 at a known clock: no published measurement found in the INMOS technical notes, comp.sys.transputer archives, WoTUG pages or occam/KRoC sources searched; the model's COMSTIME is therefore unchecked (sim/programs/README.md, 'COMSTIME comparison')
 no published figure found: context switch time of the T805: only 'process context switching time can be as little as one microsecond' (transputer.classiccmp.org), not a datasheet figure with conditions; context_switch_cycles stays EST
 no published figure found: process start and end (startp, endp) as measured: the instruction timings come from an emulator's tables (configs/hardware/t805.json); no measurement to check a PAR against was found
 no published figure found: Boreddy & Paulraj, Parallel Computing 15 (1990) 107-117: the paper's tables were not available in the sources searched; the one-way slope checks use the Poznan measurement instead

@@ -1,5 +1,5 @@
 // tsim pingpong's program: round trips over one link against the per-byte protocol worked out by
-// hand (sim/README.md, "Link model") and against itself.
+// hand (sim/t805/README.md, "Link model") and against itself.
 #include <catch2/catch.hpp>
 
 #include <algorithm>

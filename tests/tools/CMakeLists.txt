@@ -24,7 +24,7 @@ tsim_add_test(test_built_in_configs
 target_compile_definitions(test_built_in_configs PRIVATE TSIM_BINARY="$<TARGET_FILE:tsim>")
 add_dependencies(test_built_in_configs tsim)
 
-# tsim check-model (sim/README.md, "Checking the model against real transputers"): the shipped model
+# tsim check-model (sim/programs/README.md, "Checking the model against real transputers"): the shipped model
 # reproduces every published figure of configs/hardware/measurements.json within its stated
 # tolerance, and a figure outside it makes the command exit with code 4.
 add_test(NAME "check-model: the shipped model reproduces every published figure within its tolerance"

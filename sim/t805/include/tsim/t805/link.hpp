@@ -4,7 +4,7 @@
 // on one wire, answered by a 2-bit acknowledge packet (1, 0) on the other. Everything happens in
 // Kernel::schedule callbacks, concurrently with the processors.
 //
-// The rules the model follows, each one a sentence of the datasheet or sim/README.md:
+// The rules the model follows, each one a sentence of the datasheet or sim/t805/README.md ("Link model"):
 // - A wire carries one packet at a time. Data of one direction and acknowledges of the other share
 //   it: a packet that finds its wire busy waits for the end of the packet on it. When both an ack
 //   and a data packet are waiting, the ack goes first, so that the other direction is not held up

@@ -1,6 +1,6 @@
 #pragma once
 // One T805 as the processes placed on it see it: a CPU shared by those processes under the
-// transputer's hardware scheduler (T805 datasheet, "Processes and concurrency"; sim/README.md):
+// transputer's hardware scheduler (T805 datasheet, "Processes and concurrency"; sim/t805/README.md, "CPU and scheduler model"):
 // - two ready queues, high and low priority, each first come first served;
 // - a high priority process runs until it blocks; one that becomes ready while a low priority
 //   process runs preempts it after `preemption_latency_cycles`, and the interrupted low priority
