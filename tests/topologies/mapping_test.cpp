@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "topologies_test_support.hpp"
+#include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/placement.hpp"
 
 using namespace tsim::topologies;
@@ -36,7 +37,7 @@ std::size_t cpus_used(const Placement& p, std::size_t joints) {
 
 std::size_t longest_route(const Placement& p) {
     std::size_t longest = 0;
-    for (const auto& m : p.messages) longest = std::max(longest, m.route.hops.size());
+    for (const auto& m : p.messages) longest = std::max(longest, m.route.hops().size());
     return longest;
 }
 
@@ -59,7 +60,7 @@ TEST_CASE("generated mappings for 1 to 12 joints use the processors the paper sa
         // (F_i -> F_{i+1} passes B_i's processor) except the host's, which walk the pipeline.
         for (const auto& m : pred.messages) {
             if (m.message.kind == MessageKind::host_to_forward || m.message.kind == MessageKind::backward_to_host) continue;
-            CHECK(m.route.hops.size() <= 2);
+            CHECK(m.route.hops().size() <= 2);
         }
         CHECK(seq.messages.size() == 6 * n - 3);
     }
@@ -171,4 +172,33 @@ TEST_CASE("a task priority other than high or low is an error at the entry's pri
           "m.json: /tasks/0/priority: expected \"high\" or \"low\", got \"urgent\"");
     CHECK(error_of([] { mapping_of(R"({"tasks": [{"task": "F1", "processor": "a.T0"}, {"task": "B1", "processor": "a.T0", "priority": 1}]})"); })
               .rfind("m.json: /tasks/1/priority: ", 0) == 0);
+}
+
+TEST_CASE("every message's route is the shortest route between its tasks' processors, shared or not", "[mapping]") {
+    // The placement keeps a route that is a run of a longer one's hops as a view of them; the
+    // reference is the route found on its own. On two boards, with the C004 connections made for
+    // each generated mapping (crossbars "auto": shortcuts, so the routes from the host branch).
+    const Platform shipped = shipped_platform("fast9x2");
+    for (const Variant v : {Variant::sequential, Variant::prediction, Variant::modified, Variant::wavefront}) {
+        for (std::size_t n = 1; n <= 9; ++n) {
+            if (processors_needed(v, n) > shipped.processors.size()) continue;
+            INFO(to_string(v) << ", joints " << n);
+            const MappingSpec m = generated(v);
+            const Platform p = program_platform(m, n, shipped);
+            const LinkGraph g = link_graph(p);
+            const Placement pl = place_tasks(m, n, p, g);
+            for (const auto& msg : pl.messages) {
+                const auto alone = shortest_route(g, pl.node_of_task[task_index(msg.message.from, n)],
+                                                  pl.node_of_task[task_index(msg.message.to, n)]);
+                REQUIRE(alone);
+                const auto shared = msg.route.hops();
+                REQUIRE(shared.size() == alone->hops().size());
+                for (std::size_t h = 0; h < shared.size(); ++h) {
+                    const Hop& a = shared[h];
+                    const Hop& b = alone->hops()[h];
+                    CHECK((a.edge == b.edge && a.from == b.from && a.out_link == b.out_link && a.to == b.to && a.in_link == b.in_link));
+                }
+            }
+        }
+    }
 }

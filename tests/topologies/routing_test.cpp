@@ -15,7 +15,7 @@ std::vector<GraphEdge> chain(std::size_t n) {
 
 std::vector<std::size_t> nodes_of(const Route& r, std::size_t from) {
     std::vector<std::size_t> out{from};
-    for (const auto& h : r.hops) out.push_back(h.to);
+    for (const auto& h : r.hops()) out.push_back(h.to);
     return out;
 }
 
@@ -28,7 +28,7 @@ TEST_CASE("a route along a chain passes every processor in between", "[routing]"
     CHECK(nodes_of(*r, 0) == std::vector<std::size_t>{0, 1, 2, 3, 4});
     CHECK(r->relays() == std::vector<std::size_t>{1, 2, 3});
     // Each hop leaves on link 2 and arrives on link 1.
-    for (const auto& h : r->hops) {
+    for (const auto& h : r->hops()) {
         CHECK(h.out_link == 2);
         CHECK(h.in_link == 1);
     }
@@ -36,15 +36,15 @@ TEST_CASE("a route along a chain passes every processor in between", "[routing]"
     const auto back = shortest_route(g, 3, 1);
     REQUIRE(back);
     CHECK(nodes_of(*back, 3) == std::vector<std::size_t>{3, 2, 1});
-    CHECK(back->hops[0].out_link == 1);
-    CHECK(back->hops[0].in_link == 2);
+    CHECK(back->hops()[0].out_link == 1);
+    CHECK(back->hops()[0].in_link == 2);
 }
 
 TEST_CASE("a route to itself has no hops", "[routing]") {
     const LinkGraph g(std::vector<bool>(2, true), chain(2));
     const auto r = shortest_route(g, 1, 1);
     REQUIRE(r);
-    CHECK(r->hops.empty());
+    CHECK(r->hops().empty());
 }
 
 TEST_CASE("a crossbar connection gives a shorter route than the chain", "[routing]") {
@@ -95,4 +95,33 @@ TEST_CASE("the pipeline order ignores crossbar and host links but lists every pr
     const LinkGraph g(std::vector<bool>{true, true, true, true, true, false}, edges);
     // 3 is reachable from nothing; it comes last.
     CHECK(pipeline_order(g, 0) == std::vector<std::size_t>{0, 1, 2, 4, 3});
+}
+
+TEST_CASE("a route kept after a longer one whose run of hops it is shares that one's hops", "[routing]") {
+    const LinkGraph g(std::vector<bool>(6, true), chain(6));
+    RouteStore store;
+    const Route longest = store.keep(*shortest_route(g, 0, 5));
+    const Route inner = store.keep(*shortest_route(g, 2, 4));
+    const Route back = store.keep(*shortest_route(g, 4, 1));  // the other direction: no run of 0 -> 5
+    const Route back_inner = store.keep(*shortest_route(g, 3, 2));
+    // The same hops as found on their own (the reference), whatever they share.
+    CHECK(nodes_of(inner, 2) == std::vector<std::size_t>{2, 3, 4});
+    CHECK(nodes_of(back, 4) == std::vector<std::size_t>{4, 3, 2, 1});
+    CHECK(nodes_of(back_inner, 3) == std::vector<std::size_t>{3, 2});
+    CHECK(inner.hops()[0].out_link == 2);
+    CHECK(back_inner.hops()[0].out_link == 1);
+    // Shared: the very hop objects of the longer route, two hops into it (0 -> 1 -> 2).
+    CHECK(inner.hops().data() == longest.hops().data() + 2);
+    CHECK(back_inner.hops().data() == back.hops().data() + 1);
+    CHECK(back.hops().data() != longest.hops().data());
+    // A copy of a route views the same hops, and outlives the route it came from.
+    const Route copy = [&] {
+        RouteStore local;
+        const Route whole = local.keep(*shortest_route(g, 0, 3));
+        const Route part = local.keep(*shortest_route(g, 1, 3));
+        CHECK(part.hops().data() == whole.hops().data() + 1);
+        return part;
+    }();
+    CHECK(nodes_of(copy, 1) == std::vector<std::size_t>{1, 2, 3});
+    CHECK(store.keep(Route{}).hops().empty());
 }

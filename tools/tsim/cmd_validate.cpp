@@ -111,8 +111,8 @@ std::string describe(const Experiment& e) {
         network_spec(platform, hardware);
         std::size_t hops = 0, relayed = 0;
         for (const auto& m : p.messages) {
-            hops = std::max(hops, m.route.hops.size());
-            relayed += m.route.hops.size() > 1 ? 1 : 0;
+            hops = std::max(hops, m.route.hops().size());
+            relayed += m.route.hops().size() > 1 ? 1 : 0;
         }
         out += fmt::format("\n  {}: {} on {}; {} messages per sample, {} of them forwarded, longest route {} links",
                            to_string(v.variant), describe(v.mapping), v.platform.name, p.messages.size(), relayed, hops);

@@ -1,5 +1,8 @@
 #include "tsim/network/placement.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace tsim::topologies {
@@ -54,6 +57,41 @@ std::vector<std::size_t> generated_nodes(const MappingSpec& mapping, std::size_t
     return nodes;
 }
 
+// Routes every message of one sample. The routes are found first in message order (so that a
+// message with no route is reported as before: the first one), then again longest first into one
+// RouteStore, which keeps a route that is a run of hops of a longer one as a view of it: on a
+// pipeline fed from one end joint i's host messages cross about i transputers, O(N^2) hops in all,
+// while the distinct hops are O(N) (tools/README.md, "Speed and memory").
+void route_messages(Placement& placement, const MappingSpec& mapping, std::size_t joints, const Platform& platform,
+                    const LinkGraph& graph, const std::vector<const MappingEntry*>& entry_of) {
+    const auto ends = [&](const TaskMessage& m) {
+        return std::make_pair(placement.node_of_task[task_index(m.from, joints)], placement.node_of_task[task_index(m.to, joints)]);
+    };
+    std::vector<std::size_t> length;
+    for (const auto& m : task_messages(joints)) {
+        const auto [from, to] = ends(m);
+        const auto route = shortest_route(graph, from, to);
+        if (!route) {
+            const MappingEntry* e = entry_of[task_index(m.to, joints)];
+            const Location& where = e ? e->where : mapping.where;
+            throw where.error(fmt::format("no route from {} ({}) to {} ({}) over the platform's wires, cables and C004 "
+                                          "connections",
+                                          platform.node_name(from), task_name(m.from), platform.node_name(to),
+                                          task_name(m.to)));
+        }
+        length.push_back(route->hops().size());
+        placement.messages.push_back(MessageRoute{m, Route{}});
+    }
+    std::vector<std::size_t> order(length.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
+    RouteStore store;
+    for (const std::size_t k : order) {
+        const auto [from, to] = ends(placement.messages[k].message);
+        placement.messages[k].route = store.keep(*shortest_route(graph, from, to));
+    }
+}
+
 }  // namespace
 
 Placement place_tasks(const MappingSpec& mapping, std::size_t joints, const Platform& platform,
@@ -96,20 +134,7 @@ Placement place_tasks(const MappingSpec& mapping, std::size_t joints, const Plat
                                                   host_task ? " (the platform has no host)" : ""));
         }
     }
-    for (const auto& m : task_messages(joints)) {
-        const std::size_t from = placement.node_of_task[task_index(m.from, joints)];
-        const std::size_t to = placement.node_of_task[task_index(m.to, joints)];
-        auto route = shortest_route(graph, from, to);
-        if (!route) {
-            const MappingEntry* e = entry_of[task_index(m.to, joints)];
-            const Location& where = e ? e->where : mapping.where;
-            throw where.error(fmt::format("no route from {} ({}) to {} ({}) over the platform's wires, cables and C004 "
-                                          "connections",
-                                          platform.node_name(from), task_name(m.from), platform.node_name(to),
-                                          task_name(m.to)));
-        }
-        placement.messages.push_back(MessageRoute{m, std::move(*route)});
-    }
+    route_messages(placement, mapping, joints, platform, graph, entry_of);
     return placement;
 }
 

@@ -1,5 +1,6 @@
 #include "tsim/network/routing.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace tsim::topologies {
@@ -37,10 +38,41 @@ bool fixed(ConnectionKind kind) { return kind == ConnectionKind::wire || kind ==
 
 }  // namespace
 
+Route::Route(std::vector<Hop> hops) {
+    if (hops.empty()) return;
+    storage_ = std::make_shared<const std::vector<Hop>>(std::move(hops));
+    hops_ = *storage_;
+}
+
+Route Route::sub_route(std::size_t first, std::size_t count) const {
+    Route r;
+    if (count == 0) return r;
+    r.storage_ = storage_;
+    r.hops_ = hops_.subspan(first, count);
+    return r;
+}
+
 std::vector<std::size_t> Route::relays() const {
     std::vector<std::size_t> out;
-    for (std::size_t i = 1; i < hops.size(); ++i) out.push_back(hops[i].from);
+    for (std::size_t i = 1; i < hops_.size(); ++i) out.push_back(hops_[i].from);
     return out;
+}
+
+Route RouteStore::keep(Route route) {
+    const auto hops = route.hops();
+    if (hops.empty()) return route;
+    const auto same = [](const Hop& a, const Hop& b) { return a.edge == b.edge && a.from == b.from; };
+    if (const auto it = where_.find({hops[0].edge, hops[0].from}); it != where_.end()) {
+        for (const auto& [k, first] : it->second) {
+            const auto other = kept_[k].hops();
+            if (first + hops.size() <= other.size() &&
+                std::equal(hops.begin(), hops.end(), other.begin() + static_cast<std::ptrdiff_t>(first), same))
+                return kept_[k].sub_route(first, hops.size());
+        }
+    }
+    for (std::size_t h = 0; h < hops.size(); ++h) where_[{hops[h].edge, hops[h].from}].emplace_back(kept_.size(), h);
+    kept_.push_back(route);
+    return route;
 }
 
 std::optional<Route> shortest_route(const LinkGraph& graph, std::size_t from, std::size_t to) {
@@ -57,7 +89,7 @@ std::optional<Route> shortest_route(const LinkGraph& graph, std::size_t from, st
         backwards.push_back(Hop{e, prev, forward ? edge.link_a : edge.link_b, n, forward ? edge.link_b : edge.link_a});
         n = prev;
     }
-    return Route{std::vector<Hop>(backwards.rbegin(), backwards.rend())};
+    return Route(std::vector<Hop>(backwards.rbegin(), backwards.rend()));
 }
 
 std::vector<std::size_t> pipeline_order(const LinkGraph& graph, std::size_t start) {

@@ -5,7 +5,8 @@
 // multiplexer on each link it crosses (a one-word header naming the channel, then the payload),
 // a demultiplexer at the other end and a buffer at the destination. A multiplexer has one input
 // channel per message it carries, held as one sim::ChannelArray keyed by the message's id, so
-// memory grows with the messages and the links, not with the hops of every route. Double
+// memory grows with the messages and the links, not with the hops of every route (a message
+// refers to its route's hops in the placement, which shares them between routes). Double
 // buffering adds an outbox at the sender; the wavefront's messages to the backward tasks wait in
 // a queue. Every process here runs at high priority: it only moves messages and blocks at once.
 #include <cstddef>
@@ -43,7 +44,7 @@ public:
         TaskMessage message;
         std::string name;
         std::size_t from_node = 0, to_node = 0;
-        const Route* route = nullptr;  // the placement's (an empty one for a local message)
+        std::span<const Hop> hops;  // a view of the placement's route (none for a local message)
         enum class Mode { local, direct, routed } mode = Mode::local;
         std::size_t bytes = 0;
         std::size_t count = 0;  // messages sent: samples 0 .. count - 1 (sends())
@@ -211,11 +212,11 @@ private:
         c->name = channel_name(mr.message);
         c->from_node = setup_.placement.node_of_task[task_index(mr.message.from, setup_.joints)];
         c->to_node = setup_.placement.node_of_task[task_index(mr.message.to, setup_.joints)];
-        c->route = &mr.route;
+        c->hops = mr.route.hops();
         if (stays_local(mr.message.kind)) {
             if (mr.message.kind == MessageKind::host_to_forward) c->from_node = c->to_node;
             else c->to_node = c->from_node;
-            c->route = &no_route_;
+            c->hops = {};
         }
         c->bytes = message_scalars(mr.message.kind) * setup_.scalar_bytes;
         for (std::size_t t = 0; t < setup_.samples; ++t) c->count += sends(*c, t) ? 1 : 0;
@@ -228,15 +229,15 @@ private:
         // How many messages use each direction of each edge.
         std::map<std::pair<std::size_t, std::size_t>, std::size_t> users;  // (edge, from node) -> logical channels
         for (const auto& c : logical_)
-            for (const auto& h : c->route->hops) ++users[{h.edge, h.from}];
+            for (const auto& h : c->hops) ++users[{h.edge, h.from}];
         for (auto& owned : logical_) {
             Logical& c = *owned;
-            if (c.route->hops.empty()) {
+            if (c.hops.empty()) {
                 c.mode = Logical::Mode::local;
                 c.local = std::make_unique<sim::Channel<Packet<S>>>(c.name, c.bytes);
-            } else if (c.route->hops.size() == 1 && users[{c.route->hops[0].edge, c.route->hops[0].from}] == 1) {
+            } else if (c.hops.size() == 1 && users[{c.hops[0].edge, c.hops[0].from}] == 1) {
                 c.mode = Logical::Mode::direct;
-                const Hop& h = c.route->hops[0];
+                const Hop& h = c.hops[0];
                 c.direct = network_.channel<Packet<S>>(port(h.from, h.out_link), c.bytes, c.name);
             } else {
                 build_routed(c);
@@ -251,7 +252,7 @@ private:
 
     void build_routed(Logical& c) {
         c.mode = Logical::Mode::routed;
-        for (const Hop& hop : c.route->hops) {
+        for (const Hop& hop : c.hops) {
             Direction& d = direction(hop);
             d.feed.add_channel();
             d.count += c.count;
@@ -267,8 +268,8 @@ private:
         const Direction& d = *static_cast<const Direction*>(context);
         bool first = true;
         for (const auto& c : d.transport.logical_)
-            for (std::size_t h = 0; h < c->route->hops.size() && (!key || c->id == *key); ++h)
-                if (c->route->hops[h].edge == d.edge && c->route->hops[h].from == d.from) {
+            for (std::size_t h = 0; h < c->hops.size() && (!key || c->id == *key); ++h)
+                if (c->hops[h].edge == d.edge && c->hops[h].from == d.from) {
                     out += fmt::format("{}{} hop {}", first ? "" : ", ", c->name, h);
                     first = false;
                 }
@@ -277,7 +278,7 @@ private:
     void build_buffers(Logical& c) {
         // Double buffering puts a buffer at both ends of every transfer between nodes; the host's
         // input has no CPU to free, so it keeps sending itself.
-        const bool buffered = double_buffered() && !c.route->hops.empty();
+        const bool buffered = double_buffered() && !c.hops.empty();
         c.queued = setup_.variant.variant == Variant::wavefront &&
                    (c.message.kind == MessageKind::forward_to_backward || c.message.kind == MessageKind::next_forward_to_backward);
         c.early = c.latched || buffered || c.queued;
@@ -340,7 +341,7 @@ private:
             Packet<S> p = co_await d.header->in();
             Logical& c = *logical_[p.channel];
             co_await d.payload.at(c.bytes)->in();
-            if (p.hop + 1 == c.route->hops.size()) {
+            if (p.hop + 1 == c.hops.size()) {
                 co_await c.arrived->out(p);
             } else {
                 ++p.hop;
@@ -396,7 +397,7 @@ private:
 
     // The direction of message c's hop h.
     Direction& direction_at(const Logical& c, std::size_t h) {
-        const Hop& hop = c.route->hops[h];
+        const Hop& hop = c.hops[h];
         return *directions_.find({hop.edge, hop.from})->second;
     }
 
@@ -404,7 +405,6 @@ private:
     sim::Network& network_;
     Setup setup_;
     Measurement& measurement_;
-    const Route no_route_{};
     std::vector<std::unique_ptr<Logical>> logical_;
     std::map<std::pair<std::size_t, std::size_t>, std::unique_ptr<Direction>> directions_;
 };

@@ -27,7 +27,9 @@ struct MessageRoute {
 
 struct Placement {
     std::vector<std::size_t> node_of_task;  // by task index; a platform node (processor or host)
-    std::vector<MessageRoute> messages;     // every message of one sample with its route
+    // Every message of one sample with its route; routes that are runs of a longer one's hops
+    // share its storage (RouteStore), so the placement grows with the processors, not the hops.
+    std::vector<MessageRoute> messages;
     // By task index: the priority its process runs at (the mapping entry's; low for generated
     // mappings and the host's tasks).
     std::vector<TaskPriority> priority_of_task;
