@@ -6,8 +6,8 @@ $ tsim explore configs/experiments/fast9_puma560.json --variant modified --objec
  "feeding": "free_running",
  "objective": "latency",
  "method": "heuristic",
- "why": "heuristic search: the design space of 234 candidates (P = 1..6 processors from every start, single or double buffering, F or B tasks of a shared processor at high priority, 1 board) exceeds the budget of 3 runs, so a seeded local search (seed 1) simulated 3 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks",
- "space": 234,
+ "why": "heuristic search: the design space of 312 candidates (P = 1..6 processors from every start, single or double buffering, F or B tasks of a shared processor at high priority, F or B tasks of a shared processor spawned first, 1 board) exceeds the budget of 3 runs, so a seeded local search (seed 1) simulated 3 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks",
+ "space": 312,
  "budget": 3,
  "seed": 1,
  "best": {

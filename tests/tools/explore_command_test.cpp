@@ -59,7 +59,7 @@ TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under ts
           "[explore][tools]") {
     const ScratchDir s("explore_boards");
     // The modified version on two Fast9s: its own layout (6 processors from a.T0) fits on board a,
-    // so with a budget of those 6 candidates (2 buffering x 3 priorities) the best is on board a
+    // so with a budget of those 8 candidates (2 buffering x (3 priorities + B first)) the best is on board a
     // alone, the platform cut to it.
     const std::string configs = std::string(TSIM_SOURCE_DIR) + "/configs";
     json x = json::parse(std::ifstream(experiment));
@@ -69,14 +69,14 @@ TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under ts
     x["variants"] = json::array({"modified"});
     const std::string file = s / "modified_on_two.json";
     std::ofstream(file) << x.dump();
-    // The sequential version (every task on one T805) of the default job: its own layout's 6
-    // candidates; when this was written its F tasks at high priority were the best, host fed and
+    // The sequential version (every task on one T805) of the default job: its own layout's
+    // 8 candidates; when this was written its F tasks at high priority were the best, host fed and
     // free running (the REQUIRE below keeps the test about priorities if that changes).
     for (const auto& [explored, variant, feeding] : {std::tuple{file, "modified", "free_running"}, std::tuple{file, "modified", "host_fed"},
                                                      std::tuple{experiment, "sequential", "free_running"},
                                                      std::tuple{experiment, "sequential", "host_fed"}}) {
         const std::string dir = s / (std::string(variant) + "_" + feeding);
-        const json found = json::parse(run_ok(s, {"explore", explored, "--variant", variant, "--feeding", feeding, "--budget", "6",
+        const json found = json::parse(run_ok(s, {"explore", explored, "--variant", variant, "--feeding", feeding, "--budget", "8",
                                                   "--out", dir, "--format", "json"}));
         INFO(variant << " " << feeding);
         CHECK(found["best"]["boards"] == json::array({"a"}));

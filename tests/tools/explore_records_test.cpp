@@ -52,10 +52,10 @@ std::set<std::size_t> indices(const std::string& records) {
     return out;
 }
 
-// The heuristic (12 of the 872 candidates of the prediction version on two boards).
+// The heuristic (12 of the 1158 candidates of the prediction version on two boards).
 const std::vector<std::string> heuristic_args = {"explore", experiment, "--budget", "12", "--seed", "5", "--jobs", "2"};
-// The exhaustive search of the modified version on one board (234 candidates: placements, buffering and shared priorities).
-const std::vector<std::string> exhaustive_args = {"explore", experiment, "--variant", "modified", "--budget", "300", "--jobs", "2"};
+// The exhaustive search of the modified version on one board (312 candidates: placements, buffering, shared priorities and order).
+const std::vector<std::string> exhaustive_args = {"explore", experiment, "--variant", "modified", "--budget", "320", "--jobs", "2"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
@@ -145,16 +145,16 @@ TEST_CASE("shards of an exhaustive explore split the space by index and merge in
     const std::string whole = s / "whole", shared = s / "shared";
     const std::string expected = run_ok(s, with(exhaustive_args, {"--out", whole}));
     const std::string one = run_ok(s, with(exhaustive_args, {"--out", shared, "--shard", "1/2"}));
-    CHECK(one.rfind("shard 1/2: simulated 117 candidates", 0) == 0);  // indices 0, 2, .., 232 of 234
+    CHECK(one.rfind("shard 1/2: simulated 156 candidates", 0) == 0);  // indices 0, 2, .., 310 of 312
     const std::string part1 = read_file(shared + "/explore-records.shard-1-of-2.jsonl");
     for (const std::size_t i : indices(part1)) CHECK(i % 2 == 0);
-    CHECK(indices(part1).size() == 117);
+    CHECK(indices(part1).size() == 156);
     // The second shard finds the first's records in the folder: its round is complete.
     const std::string two = run_ok(s, with(exhaustive_args, {"--out", shared, "--shard", "2/2"}));
     CHECK(replaced(two, shared, whole) == expected);
     const std::string part2 = read_file(shared + "/explore-records.shard-2-of-2.jsonl");
     for (const std::size_t i : indices(part2)) CHECK(i % 2 == 1);
-    CHECK(indices(part2).size() == 117);
+    CHECK(indices(part2).size() == 156);
     // The unsharded rerun on the shards' folder simulates nothing (it writes no record) and prints the same.
     CHECK(replaced(run_ok(s, with(exhaustive_args, {"--out", shared})), shared, whole) == expected);
     CHECK(!fs::exists(shared + "/explore-records.jsonl"));

@@ -108,20 +108,32 @@ TEST_CASE("explored candidates are deterministic whatever the threads, and the u
     }
 }
 
-TEST_CASE("the whole space adds the priorities of shared processors and the number of boards", "[explore]") {
+TEST_CASE("the whole space adds the priorities and spawn order of shared processors and the number of boards", "[explore]") {
     const Setup s = default_job();
     const VariantSpec& prediction = s.experiment.variants[1];  // fast9x2: boards a (host) and b
     const VariantSpec& modified = s.experiment.variants[2];    // fast9x1
-    // Modified on one board: 78 placements, F_i and B_i always share: x 3 priorities.
-    CHECK(design_space(modified, 6).size() == 3 * 78);
+    // Modified on one board: 78 placements, F_i and B_i always share: x 3 priorities, + every task
+    // low with B spawned first.
+    CHECK(design_space(modified, 6).size() == 4 * 78);
     // Prediction, hand count: on board a, P = 1..9 from every start, 2 x 45 placements, each
-    // shared (P < 12): x 3. On a and b, those that reach b (start + P > 9): 9 starts for P = 1..10,
-    // 8 for P = 11, 7 for P = 12, x 2 buffering; all but P = 12 shared (x 3).
+    // shared (P < 12): x 4. On a and b, those that reach b (start + P > 9): 9 starts for P = 1..10,
+    // 8 for P = 11, 7 for P = 12, x 2 buffering; all but P = 12 shared (x 4).
     const auto space = design_space(prediction, 6);
-    CHECK(space.size() == 3 * 90 + 3 * 2 * (9 * 10 + 8) + 2 * 7);
-    for (const auto& c : space) {
+    CHECK(space.size() == 4 * 90 + 4 * 2 * (9 * 10 + 8) + 2 * 7);
+    for (std::size_t k = 0; k < space.size(); ++k) {
+        const Candidate& c = space[k];
         CHECK((c.boards == 1 || c.boards == 2));
         if (c.processors == 12) CHECK(c.priority == SharedPriority::none);
+        if (c.processors == 12) CHECK(c.order == SharedOrder::forward_first);
+        // B first only with every task low, right after the same placement at its three priorities.
+        if (c.order == SharedOrder::backward_first) {
+            CHECK(c.priority == SharedPriority::none);
+            REQUIRE(k >= 3);
+            CHECK(space[k - 3].priority == SharedPriority::none);
+            CHECK(space[k - 3].order == SharedOrder::forward_first);
+            CHECK((space[k - 3].processors == c.processors && space[k - 3].start == c.start && space[k - 3].boards == c.boards &&
+                   space[k - 3].buffering == c.buffering));
+        }
         if (c.boards == 1) CHECK(c.start + c.processors <= 9);
         if (c.boards == 2) CHECK(c.start + c.processors > 9);
     }
@@ -151,6 +163,28 @@ TEST_CASE("a candidate on fewer boards runs on the boards nearest the host, its 
     for (const auto& e : w.mapping.entries) ++tasks_on[e.processor];
     for (const auto& e : w.mapping.entries)
         CHECK(e.priority == (tasks_on[e.processor] > 1 && e.task.kind == TaskKind::backward ? TaskPriority::high : TaskPriority::low));
+}
+
+TEST_CASE("a candidate with B tasks first lists every B task before the F tasks, on the same processors", "[explore]") {
+    const Setup s = default_job();
+    const VariantSpec& modified = s.experiment.variants[2];
+    const Candidate f_first{6, Buffering::single, 0, SharedPriority::none, 1};
+    Candidate b_first = f_first;
+    b_first.order = SharedOrder::backward_first;
+    const VariantSpec f = candidate_variant(modified, f_first, 6);
+    const VariantSpec b = candidate_variant(modified, b_first, 6);
+    REQUIRE(f.mapping.entries.size() == 12);
+    REQUIRE(b.mapping.entries.size() == 12);
+    // The generated order (F1..F6, B1..B6) and B first (B1..B6, F1..F6); each task on the same processor, low.
+    for (std::size_t i = 0; i < 6; ++i) {
+        CHECK(f.mapping.entries[i].task == TaskId{TaskKind::forward, i + 1});
+        CHECK(f.mapping.entries[6 + i].task == TaskId{TaskKind::backward, i + 1});
+        CHECK(b.mapping.entries[i].task == TaskId{TaskKind::backward, i + 1});
+        CHECK(b.mapping.entries[6 + i].task == TaskId{TaskKind::forward, i + 1});
+        CHECK(b.mapping.entries[i].processor == f.mapping.entries[6 + i].processor);
+        CHECK(b.mapping.entries[6 + i].processor == f.mapping.entries[i].processor);
+    }
+    for (const auto& e : b.mapping.entries) CHECK(e.priority == TaskPriority::low);
 }
 
 TEST_CASE("a platform cut to its boards nearest the host is the platform its cut file reads as", "[explore]") {

@@ -36,13 +36,13 @@ constexpr std::size_t samples = 20;
 TEST_CASE("a space within the budget is searched exhaustively", "[explore][slow]") {
     const Setup s;
     // On one Fast9: 2 x (9 + 8 + ... + 4) = 78 placements, each with F_i and B_i sharing a
-    // processor, so each at three priorities: 234 candidates.
+    // processor, so each at three priorities and, every task low, with B spawned first: 312 candidates.
     const VariantSpec& modified = s.experiment.variants[2];
     REQUIRE(modified.variant == Variant::modified);
-    const SearchResult r = search({s.experiment, modified, s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 234, 1});
+    const SearchResult r = search({s.experiment, modified, s.robot, s.hardware, samples, Feeding::free_running, 2}, {Objective::period, 312, 1});
     CHECK(r.exhaustive);
-    CHECK(r.space == 234);
-    CHECK(r.evaluated.size() == 234);
+    CHECK(r.space == 312);
+    CHECK(r.evaluated.size() == 312);
 }
 
 TEST_CASE("beyond the budget the search runs exactly the budget, the variant's own layout first, whatever the threads",
@@ -61,6 +61,7 @@ TEST_CASE("beyond the budget the search runs exactly the budget, the variant's o
         CHECK(one.evaluated[k].candidate.start == two.evaluated[k].candidate.start);
         CHECK(one.evaluated[k].candidate.priority == two.evaluated[k].candidate.priority);
         CHECK(one.evaluated[k].candidate.boards == two.evaluated[k].candidate.boards);
+        CHECK(one.evaluated[k].candidate.order == two.evaluated[k].candidate.order);
         REQUIRE(one.evaluated[k].run.has_value() == two.evaluated[k].run.has_value());
         if (one.evaluated[k].run) CHECK(one.evaluated[k].run->period == two.evaluated[k].run->period);
         if (one.evaluated[k].candidate.processors == 12 && one.evaluated[k].candidate.start == 0) ++own_layout;
@@ -86,11 +87,14 @@ TEST_CASE("the best of the search is the smallest objective among the candidates
 TEST_CASE("a candidate written as files runs under the ordinary experiment reader with exactly its period", "[explore]") {
     const Setup s;
     const tsim::test::ScratchDir dir("explore_files");
-    // Of every dimension: start, buffering, priorities on shared processors, one board or two.
+    // Of every dimension: start, buffering, priorities on shared processors, one board or two, B
+    // tasks spawned first.
     for (const Candidate c : {Candidate{12, Buffering::double_, 0}, Candidate{12, Buffering::double_, 4}, Candidate{5, Buffering::double_, 2},
                               Candidate{8, Buffering::single, 0}, Candidate{8, Buffering::double_, 1, SharedPriority::forward, 1},
                               Candidate{5, Buffering::double_, 0, SharedPriority::backward, 1},
-                              Candidate{10, Buffering::double_, 5, SharedPriority::forward, 2}}) {
+                              Candidate{10, Buffering::double_, 5, SharedPriority::forward, 2},
+                              Candidate{6, Buffering::double_, 0, SharedPriority::none, 1, SharedOrder::backward_first},
+                              Candidate{4, Buffering::single, 1, SharedPriority::none, 1, SharedOrder::backward_first}}) {
         const VariantSpec v = candidate_variant(s.prediction(), c, s.robot.joints());
         const VariantRun ran = run_variant(s.experiment, v, s.robot, s.hardware, samples, Feeding::free_running);
         const CandidateFiles files = candidate_files(s.document, s.experiment, v, samples, dir.dir.string());
@@ -105,11 +109,46 @@ TEST_CASE("a candidate written as files runs under the ordinary experiment reade
         const VariantRun again = run_variant(back, back.variants[0], load_robot(back.robot_path), load_hardware(back), back.samples,
                                              Feeding::free_running);
         INFO("candidate of " << c.processors << " processors, " << to_string(c.buffering) << ", high " << to_string(c.priority) << ", "
-                             << c.boards << " boards");
+                             << c.boards << " boards, " << to_string(c.order));
+        // The written mapping keeps the order of the entries (the spawn order): B first lists a B task first.
+        CHECK((files.mapping["tasks"][0]["task"].get<std::string>()[0] == 'B') == (c.order == SharedOrder::backward_first));
         CHECK(back.variants[0].platform.processors.size() == v.platform.processors.size());
         CHECK(back.variants[0].platform.connections.size() == v.platform.connections.size());
         CHECK(again.period == ran.period);
         CHECK(again.latency == ran.latency);
         CHECK(again.processors == ran.processors);
     }
+}
+
+TEST_CASE("a candidate whose B tasks spawned first change its period runs from its files with exactly that period",
+          "[explore][order]") {
+    // The wavefront host fed on 3 processors from a.T0, double-buffered, every task low: when this
+    // was written the only placement of the default job's spaces where spawning B first changed
+    // the run (the REQUIRE keeps the test about the order if that changes). Its files must carry
+    // the order, or tsim run would give the F-first period.
+    const std::string file = source_path("configs/experiments/fast9_puma560_wavefront.json");
+    const nlohmann::json document = load_json_file(file);
+    const Experiment e = read_experiment(document, file);
+    const auto robot = load_robot(e.robot_path);
+    const auto hardware = load_hardware(e);
+    const VariantSpec& wavefront = e.variants[3];
+    REQUIRE(wavefront.variant == Variant::wavefront);
+    Candidate c{3, Buffering::double_, 0, SharedPriority::none, 1};
+    const VariantRun f_first = run_variant(e, candidate_variant(wavefront, c, 6), robot, hardware, e.samples, Feeding::host_fed);
+    c.order = SharedOrder::backward_first;
+    const VariantSpec v = candidate_variant(wavefront, c, 6);
+    const VariantRun b_first = run_variant(e, v, robot, hardware, e.samples, Feeding::host_fed);
+    REQUIRE(b_first.period != f_first.period);
+    const tsim::test::ScratchDir dir("explore_files_order");
+    const CandidateFiles files = candidate_files(document, e, v, e.samples, dir.dir.string());
+    std::ofstream(dir / candidate_platform_file) << files.platform.dump();
+    std::ofstream(dir / candidate_mapping_file) << files.mapping.dump();
+    std::ofstream(dir / candidate_experiment_file) << files.experiment.dump();
+    const std::string path = dir / candidate_experiment_file;
+    const Experiment back = read_experiment(load_json_file(path), path);
+    REQUIRE(back.variants.size() == 1);
+    const VariantRun again = run_variant(back, back.variants[0], load_robot(back.robot_path), load_hardware(back), back.samples,
+                                         Feeding::host_fed);
+    CHECK(again.period == b_first.period);
+    CHECK(again.latency == b_first.latency);
 }

@@ -51,6 +51,10 @@ std::vector<std::string> candidate_boards(const Platform& platform, const Candid
     return board_names(first_boards(platform, candidate.boards));
 }
 
+std::string_view to_string(SharedOrder order) {
+    return order == SharedOrder::forward_first ? "forward_first" : "backward_first";
+}
+
 std::string_view to_string(SharedPriority priority) {
     switch (priority) {
         case SharedPriority::none: return "none";
@@ -108,6 +112,10 @@ std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints)
                 c.priority = p;
                 out.push_back(c);
             }
+            // Every task low, B tasks spawned first (last, so equal points keep the F-first one).
+            c.priority = SharedPriority::none;
+            c.order = SharedOrder::backward_first;
+            out.push_back(c);
         }
     }
     return out;
@@ -115,15 +123,17 @@ std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints)
 
 std::string space_dimensions(const std::vector<Candidate>& space) {
     std::size_t fewest = space.empty() ? 0 : space.front().processors, most = 0, boards = 1;
-    bool priorities = false;
+    bool priorities = false, orders = false;
     for (const auto& c : space) {
         fewest = std::min(fewest, c.processors);
         most = std::max(most, c.processors);
         boards = std::max(boards, c.boards);
         priorities = priorities || c.priority != SharedPriority::none;
+        orders = orders || c.order != SharedOrder::forward_first;
     }
-    return fmt::format("P = {}..{} processors from every start, single or double buffering{}, {}", fewest, most,
+    return fmt::format("P = {}..{} processors from every start, single or double buffering{}{}, {}", fewest, most,
                        priorities ? ", F or B tasks of a shared processor at high priority" : "",
+                       orders ? ", F or B tasks of a shared processor spawned first" : "",
                        boards > 1 ? fmt::format("1..{} boards", boards) : std::string("1 board"));
 }
 
@@ -141,6 +151,9 @@ VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidat
     for (std::size_t t = 0; t < 2 * joints; ++t)
         m.entries.push_back({task_at(t, joints), platform.processors[order[candidate.start + (*slots)[t]]].name, m.where});
     set_priorities(m, candidate.priority);
+    // The entries' order is the spawn order on each processor: B first puts every B task before the F tasks.
+    if (candidate.order == SharedOrder::backward_first)
+        std::stable_partition(m.entries.begin(), m.entries.end(), [](const MappingEntry& e) { return e.task.kind == TaskKind::backward; });
     v.mapping = m;
     if (platform.crossbars_auto) {
         const Placement placed = place_tasks(m, joints, platform, graph);

@@ -307,16 +307,42 @@ private:
         return placement_.priority_of_task[t] == TaskPriority::high ? sim::Priority::high : sim::Priority::low;
     }
 
+    // The F and B tasks (task indices) in the order they are spawned. A spawned process joins the
+    // back of its priority's ready queue (sim/t805 transputer.hpp), as the components of an occam
+    // PAR do in their textual order, so of the tasks on one transputer the first spawned runs first
+    // when several are ready at once. On each transputer they go in the order of their entries in
+    // the mapping's task list; a generated mapping's in task order, F1..FN then B1..BN. The
+    // sequence keeps the default's positions (the i-th spawn goes to the transputer that the i-th
+    // task of F1..FN, B1..BN is on), so a mapping listing every transputer's F tasks before its B
+    // tasks spawns exactly as a generated one (the kernel's order of simultaneous events unchanged).
+    std::vector<std::size_t> spawn_order() const {
+        std::vector<std::size_t> order(2 * joints_);
+        for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
+        if (variant_.mapping.generate) return order;
+        std::map<std::size_t, std::vector<std::size_t>> listed;  // node -> its tasks, the entries' order
+        for (const auto& e : variant_.mapping.entries)
+            if (e.task.kind == TaskKind::forward || e.task.kind == TaskKind::backward) {
+                const std::size_t t = task_index(e.task, joints_);
+                listed[placement_.node_of_task[t]].push_back(t);
+            }
+        std::map<std::size_t, std::size_t> taken;
+        for (auto& t : order) {
+            const std::size_t node = placement_.node_of_task[t];
+            t = listed[node].at(taken[node]++);
+        }
+        return order;
+    }
+
     void spawn_all() {
         // Routing processes first and at high priority: they only move messages and block at once.
         number_task_accounts();
         transport_->spawn_routing();
-        for (std::size_t i = 0; i < joints_; ++i)
-            transport_->place(placement_.node_of_task[i], forward_process(i), task_name(TaskId{TaskKind::forward, i + 1}), priority_of(i),
-                  task_account_[i]);
-        for (std::size_t i = 0; i < joints_; ++i)
-            transport_->place(placement_.node_of_task[joints_ + i], backward_process(i), task_name(TaskId{TaskKind::backward, i + 1}),
-                  priority_of(joints_ + i), task_account_[joints_ + i]);
+        for (const std::size_t t : spawn_order()) {
+            const TaskId task = task_at(t, joints_);
+            const std::size_t i = task.joint - 1;
+            transport_->place(placement_.node_of_task[t], task.kind == TaskKind::forward ? forward_process(i) : backward_process(i),
+                              task_name(task), priority_of(t), task_account_[t]);
+        }
         if (transport_->free_running()) {
             for (std::size_t i = 0; i < joints_; ++i) {
                 transport_->place(placement_.node_of_task[i], source(i), fmt::format("source{}", i + 1), sim::Priority::low, account_of(CpuRole::source_sink));

@@ -15,10 +15,11 @@
 // candidates of k boards that use a processor of the k-th (the others are those of fewer
 // boards). design_space(Variant, ...) gives one board count's placements and buffering;
 // design_space(VariantSpec, ...) the whole space: for fast9x2's prediction version of a 6-joint
-// arm 90 placements x 3 on one board + 210 reaching the second (196 of them shared, x 3) = 872;
-// search.hpp decides which are run, none is estimated. Not searched yet: other placements than
-// the folded pipeline, the order of tasks of one priority on a shared processor (F before B, the
-// order they are spawned in), crossbar settings other than the greedy's.
+// arm 90 placements x 4 on one board + 210 reaching the second (196 of them shared, x 4) = 1158;
+// search.hpp decides which are run, none is estimated. Where tasks of one priority share a
+// processor (every task low), which are spawned first: F (as the generated mappings) or B.
+// Not searched yet: other placements than the folded pipeline, crossbar settings other than the
+// greedy's.
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -37,12 +38,20 @@ namespace tsim::topologies {
 enum class SharedPriority { none, forward, backward };
 std::string_view to_string(SharedPriority priority);
 
+// Which tasks of a processor that runs more than one at the same priority are spawned first
+// (the order of their mapping entries, topologies/formats/README.md): its F tasks (as the
+// generated mappings) or its B tasks. Spawned first is first in the T805's ready queue, so it
+// runs first when both are ready at once; after that they are served first come first served.
+enum class SharedOrder { forward_first, backward_first };
+std::string_view to_string(SharedOrder order);
+
 struct Candidate {
     std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
     Buffering buffering = Buffering::single;
     std::size_t start = 0;       // the position along the pipeline order of the first slot
     SharedPriority priority = SharedPriority::none;
     std::size_t boards = 0;      // k: on the first k boards (first_boards); 0: all the platform's
+    SharedOrder order = SharedOrder::forward_first;
 };
 
 // The placements and buffering of `variant` on `platform_processors` processors in a fixed order
@@ -50,7 +59,10 @@ struct Candidate {
 std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors);
 // The whole space of `base` on its platform, in a fixed order: boards ascending, then as above,
 // each placement with its priorities (none, forward, backward; only none where no processor
-// runs two tasks). Of equal points the Pareto front keeps the first: fewer boards, low priority.
+// runs two tasks), then, where a processor runs two, every task low with its B tasks spawned
+// first (only then do an F and a B task share a processor at one priority: with F or B tasks
+// high, those of one priority are all F or all B). Of equal points the Pareto front keeps the
+// first: fewer boards, low priority, F first.
 std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints);
 
 // What a space searches, for the method sentence: "P = 1..12 processors from every start, single
