@@ -307,14 +307,11 @@ private:
         return placement_.priority_of_task[t] == TaskPriority::high ? sim::Priority::high : sim::Priority::low;
     }
 
-    // The F and B tasks (task indices) in the order they are spawned. A spawned process joins the
-    // back of its priority's ready queue (sim/t805 transputer.hpp), as the components of an occam
-    // PAR do in their textual order, so of the tasks on one transputer the first spawned runs first
-    // when several are ready at once. On each transputer they go in the order of their entries in
-    // the mapping's task list; a generated mapping's in task order, F1..FN then B1..BN. The
-    // sequence keeps the default's positions (the i-th spawn goes to the transputer that the i-th
-    // task of F1..FN, B1..BN is on), so a mapping listing every transputer's F tasks before its B
-    // tasks spawns exactly as a generated one (the kernel's order of simultaneous events unchanged).
+    // The F and B tasks (indices) in spawn order. A spawned process joins the back of its priority's
+    // ready queue (sim/t805 transputer.hpp), as occam PAR components in textual order do. On each
+    // transputer: the order of the mapping's entries (generated: F1..FN, B1..BN). The i-th spawn
+    // stays on the transputer of the i-th of F1..FN, B1..BN, so entries in that order on every
+    // transputer spawn exactly as a generated mapping (the kernel's event order unchanged).
     std::vector<std::size_t> spawn_order() const {
         std::vector<std::size_t> order(2 * joints_);
         for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
