@@ -361,7 +361,7 @@ def main():
     p.add_argument("--out", required=True)
     p.add_argument("--variant", default="prediction")
     p.add_argument("--boards", type=int, nargs="+", default=[1, 2, 3], help="Fast9 boards: platform fast9xN")
-    p.add_argument("--budget", type=int, default=1500, help="explore's --budget (1500: every candidate on up to 3 boards)")
+    p.add_argument("--budget", type=int, default=3200, help="explore's --budget (3200: every candidate on up to 3 boards)")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--tsim", default="tsim", help="the tsim program (default: tsim on PATH)")
     p.set_defaults(fn=plot_fronts)

@@ -1,10 +1,12 @@
 // tsim explore end to end: the same output whatever --jobs (the heuristic's rounds depend only on
 // earlier results), and the best written with --out, run by `tsim run`, gives exactly the period
 // explore reported (both are simulated; nothing is copied from one to the other but the files),
-// also for a best on fewer boards than the platform's and with tasks at high priority.
+// also for a best on fewer boards than the platform's, with tasks at high priority, and of the
+// split and wrapped layouts.
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -115,4 +117,40 @@ TEST_CASE("a best on a generated network of boards runs under tsim run with exac
     REQUIRE(ran["variants"].size() == 1);
     CHECK(ran["variants"][0]["free_running"]["period_s"] == found["best"]["period_s"]);
     CHECK(ran["variants"][0]["free_running"]["latency_s"] == found["best"]["latency_s"]);
+}
+
+TEST_CASE("a split or wrapped best runs under tsim run with exactly the period explore found, its tasks where the layout puts them",
+          "[explore][tools]") {
+    const ScratchDir s("explore_layouts");
+    // When this was written: on one Fast9 the local search of 60 finds the split 6+3 from a.T0
+    // best (416.13 us against 424.94 folded); on two, that of 48 the wrapped j = 4 from a.T0
+    // (297.17 against 309.03). The REQUIREs keep the test about those layouts if that changes.
+    // Where each task must be: F_1..F_6 on a.T0..a.T5, then B_6 B_5 | B_4 B_3 | B_2 B_1 on
+    // a.T6, a.T7, a.T8 (split_offsets); B_1..B_4 on a.T0..a.T3, F_1..F_6 on a.T4..a.T8 and b.T0,
+    // B_6 B_5 on b.T1, b.T2 (wrapped_offsets), along the pipeline order a.T0 .. a.T8, b.T0 ...
+    const std::map<std::string, std::string> split{{"F1", "a.T0"}, {"F2", "a.T1"}, {"F3", "a.T2"}, {"F4", "a.T3"},
+                                                   {"F5", "a.T4"}, {"F6", "a.T5"}, {"B6", "a.T6"}, {"B5", "a.T6"},
+                                                   {"B4", "a.T7"}, {"B3", "a.T7"}, {"B2", "a.T8"}, {"B1", "a.T8"}};
+    const std::map<std::string, std::string> wrapped{{"B1", "a.T0"}, {"B2", "a.T1"}, {"B3", "a.T2"}, {"B4", "a.T3"},
+                                                     {"F1", "a.T4"}, {"F2", "a.T5"}, {"F3", "a.T6"}, {"F4", "a.T7"},
+                                                     {"F5", "a.T8"}, {"F6", "b.T0"}, {"B6", "b.T1"}, {"B5", "b.T2"}};
+    for (const auto& [platform, budget, layout, where] : {std::tuple{"../boards/fast9x1.json", "60", "split", split},
+                                                          std::tuple{"../boards/fast9x2.json", "48", "wrapped", wrapped}}) {
+        const std::string dir = s / layout;
+        const json found = json::parse(run_ok(s, {"explore", experiment, "--set", std::string("variants.1.platform=") + platform,
+                                                  "--budget", budget, "--jobs", "2", "--out", dir, "--format", "json"}));
+        INFO(layout);
+        REQUIRE(found["best"]["layout"] == layout);
+        CHECK(found["best"]["start"] == "a.T0");
+        std::map<std::string, std::string> on;
+        const json mapping = json::parse(std::ifstream(dir + "/mapping.json"));
+        for (const auto& t : mapping["tasks"])
+            on[t["task"].get<std::string>()] = t["processor"].get<std::string>();
+        CHECK(on == where);
+        const json ran = json::parse(run_ok(s, {"run", dir + "/experiment.json", "--format", "json"}));
+        REQUIRE(ran["variants"].size() == 1);
+        CHECK(ran["variants"][0]["free_running"]["period_s"] == found["best"]["period_s"]);
+        CHECK(ran["variants"][0]["free_running"]["latency_s"] == found["best"]["latency_s"]);
+        CHECK(ran["variants"][0]["processors"] == found["best"]["processors"]);
+    }
 }

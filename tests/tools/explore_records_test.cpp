@@ -1,7 +1,8 @@
 // tsim explore --out DIR keeps each candidate simulated in DIR's records: an interrupted search
 // resumes from them with byte-identical output and records, recorded candidates are taken from the
-// records rather than simulated, a folder written with other settings is refused, and shards
-// sharing a folder give exactly the unsharded result (exhaustive and local search).
+// records rather than simulated, a folder written with other settings or holding a record of
+// another candidate (its layout) is refused, and shards sharing a folder give exactly the
+// unsharded result (exhaustive and local search).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -52,7 +54,7 @@ std::set<std::size_t> indices(const std::string& records) {
     return out;
 }
 
-// The heuristic (12 of the 872 candidates of the prediction version on two boards).
+// The heuristic (12 of the 1806 candidates of the prediction version on two boards).
 const std::vector<std::string> heuristic_args = {"explore", experiment, "--budget", "12", "--seed", "5", "--jobs", "2"};
 // The exhaustive search of the modified version on one board (234 candidates: placements, buffering and shared priorities).
 const std::vector<std::string> exhaustive_args = {"explore", experiment, "--variant", "modified", "--budget", "300", "--jobs", "2"};
@@ -137,6 +139,36 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
         CHECK(o.stderr_text.find("tsim: error: " + path + ": line 1: " + message) == 0);
         CHECK(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n') == 1);
         CHECK(o.stdout_text.empty());
+    }
+}
+
+TEST_CASE("explore refuses a record whose layout is not that of the design space's candidate", "[explore][tools][errors]") {
+    const ScratchDir s("explore_layout_record");
+    const std::string dir = s / "out";
+    run_ok(s, with(heuristic_args, {"--out", dir}));
+    const std::string path = dir + "/explore-records.jsonl";
+    const std::string good = read_file(path);
+    REQUIRE(lines_of(good).size() == 13);
+    const json second = json::parse(lines_of(good)[1]);
+    REQUIRE(second["layout"] == "folded");
+    // The second line (the first record) with another layout, P_F or j, or without the layout
+    // (a records file of a version before the split family): refused at that line, exit 2.
+    for (const auto& [from, to, message] :
+         {std::tuple{std::string("\"layout\":\"folded\""), std::string("\"layout\":\"split\""), std::string("is not the design space's candidate")},
+          std::tuple{std::string("\"forward\":0"), std::string("\"forward\":3"), std::string("is not the design space's candidate")},
+          std::tuple{std::string("\"wrap\":0"), std::string("\"wrap\":2"), std::string("is not the design space's candidate")},
+          std::tuple{std::string("\"layout\":\"folded\","), std::string(""), std::string("not a candidate record")}}) {
+        auto lines = lines_of(good);
+        REQUIRE(lines[1].find(from) != std::string::npos);
+        lines[1] = replaced(lines[1], from, to);
+        std::string text;
+        for (const auto& l : lines) text += l + "\n";
+        write_text(path, text);
+        const auto o = tsim::test::run_tsim(with(heuristic_args, {"--out", dir}), s.dir);
+        INFO(o.stderr_text);
+        CHECK(o.code == 2);
+        CHECK(o.stderr_text.find("tsim: error: " + path + ": line 2: ") == 0);
+        CHECK(o.stderr_text.find(message) != std::string::npos);
     }
 }
 

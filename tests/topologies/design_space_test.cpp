@@ -117,7 +117,10 @@ TEST_CASE("the whole space adds the priorities of shared processors and the numb
     // Prediction, hand count: on board a, P = 1..9 from every start, 2 x 45 placements, each
     // shared (P < 12): x 3. On a and b, those that reach b (start + P > 9): 9 starts for P = 1..10,
     // 8 for P = 11, 7 for P = 12, x 2 buffering; all but P = 12 shared (x 3).
-    const auto space = design_space(prediction, 6);
+    // (The split placements after them: split_layout_test.cpp.)
+    std::vector<Candidate> space;
+    for (const auto& c : design_space(prediction, 6))
+        if (c.layout == Layout::folded) space.push_back(c);
     CHECK(space.size() == 3 * 90 + 3 * 2 * (9 * 10 + 8) + 2 * 7);
     for (const auto& c : space) {
         CHECK((c.boards == 1 || c.boards == 2));

@@ -59,6 +59,28 @@ std::string buffering_name(const Candidate& c) { return std::string(to_string(c.
 std::string high_name(const Candidate& c) {
     return c.priority == SharedPriority::none ? "-" : c.priority == SharedPriority::forward ? "F" : "B";
 }
+// The layout column: "folded", "split6+3" (F tasks on 6 processors, B tasks on 3) or "wrap4"
+// (B_1..B_4, then the F tasks, then B_6 B_5).
+std::string layout_name(const Candidate& c) {
+    if (c.layout == Layout::split) return fmt::format("split{}+{}", c.forward, c.processors - c.forward);
+    if (c.layout == Layout::wrapped) return fmt::format("wrap{}", c.wrap);
+    return std::string(to_string(c.layout));
+}
+// The best's layout in words.
+std::string layout_words(const Candidate& c) {
+    if (c.layout == Layout::split)
+        return fmt::format("split (F tasks on {}, B tasks on {} processors)", c.forward, c.processors - c.forward);
+    if (c.layout == Layout::wrapped) return fmt::format("wrapped (B_1..B_{} before the F tasks, the other B tasks after)", c.wrap);
+    return std::string(to_string(c.layout));
+}
+// The layout of a JSON point: "layout"; for a split one P_F and P_B, for a wrapped one j.
+void add_layout(Json& j, const Candidate& c) {
+    j["layout"] = std::string(to_string(c.layout));
+    if (c.layout == Layout::wrapped) j["wrap"] = c.wrap;
+    if (c.layout != Layout::split) return;
+    j["forward_processors"] = c.forward;
+    j["backward_processors"] = c.processors - c.forward;
+}
 // The boards a candidate is built of: "a+b".
 std::string boards_name(const Platform& platform, const Candidate& c) { return fmt::format("{}", fmt::join(candidate_boards(platform, c), "+")); }
 
@@ -111,12 +133,14 @@ void write_candidate(const std::string& dir, const CandidateFiles& files) {
 
 Json point_json(const Platform& platform, const Evaluated& x) {
     const VariantRun& r = *x.run;
-    return {{"processors", r.processors}, {"start", start_processor(platform, x.candidate)},
+    Json j = {{"processors", r.processors}, {"start", start_processor(platform, x.candidate)},
             {"buffering", buffering_name(x.candidate)}, {"period_s", r.period.seconds()},
             {"latency_s", r.latency.seconds()}, {"formula_s", r.formula.seconds()},
             {"ratio", static_cast<double>(r.period.count()) / static_cast<double>(r.formula.count())},
             {"bound_s", r.bound.seconds()}, {"c004_connections", r.c004_connections},
             {"high_priority", to_string(x.candidate.priority)}, {"boards", candidate_boards(platform, x.candidate)}};
+    add_layout(j, x.candidate);
+    return j;
 }
 
 struct Report {
@@ -145,6 +169,7 @@ std::string report_json(const Report& rep) {
                        : Json{{"processors", x.candidate.processors}, {"start", start_processor(platform, x.candidate)},
                               {"buffering", buffering_name(x.candidate)}, {"high_priority", to_string(x.candidate.priority)},
                               {"boards", candidate_boards(platform, x.candidate)}};
+        if (!x.run) add_layout(c, x.candidate);
         c["deadlock"] = !x.run.has_value();
         out["candidates"].push_back(std::move(c));
     }
@@ -156,27 +181,29 @@ std::string report_table(const Report& rep) {
     std::string out = fmt::format("{}: {} on {}, {}, objective {} (times in microseconds)\n{}\n", rep.experiment.name,
                                   to_string(rep.variant.variant), rep.variant.platform.name, rep.options.feeding,
                                   rep.options.objective, method_sentence(r, rep.limits));
-    out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "boards", "start", "buffering",
-                       "high", "period", "latency", "formula", "ratio", "bound", "front");
+    out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "layout", "boards", "start",
+                       "buffering", "high", "period", "latency", "formula", "ratio", "bound", "front");
     const Platform& platform = rep.variant.platform;
     for (std::size_t k = 0; k < r.evaluated.size(); ++k) {
         const Evaluated& x = r.evaluated[k];
         const std::string start = start_processor(platform, x.candidate);
         if (!x.run) {
-            out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10}\n", x.candidate.processors, boards_name(platform, x.candidate), start,
+            out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:>10}\n", x.candidate.processors, layout_name(x.candidate),
+                               boards_name(platform, x.candidate), start,
                                buffering_name(x.candidate), high_name(x.candidate), "deadlock");
             continue;
         }
         const bool on_front = std::find(r.front.begin(), r.front.end(), k) != r.front.end();
         const double ratio = static_cast<double>(x.run->period.count()) / static_cast<double>(x.run->formula.count());
-        out += fmt::format("{:>5} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors,
-                           boards_name(platform, x.candidate), start, buffering_name(x.candidate), high_name(x.candidate), us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
+        out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors,
+                           layout_name(x.candidate), boards_name(platform, x.candidate), start, buffering_name(x.candidate), high_name(x.candidate), us(x.run->period), us(x.run->latency), us(x.run->formula), ratio, us(x.run->bound),
                            on_front ? "  *" : "");
     }
     const Evaluated& best = r.evaluated[r.front.back()];
-    out += fmt::format("best: {} processors from {} on boards {}, {}-buffered, high priority: {}: period {}, latency {}; lowest bound of the "
-                       "candidates run {} (best period / bound {:.3f})\n",
+    out += fmt::format("best: {} processors from {} on boards {}, layout {}, {}-buffered, high priority: {}: period {}, latency {}; lowest "
+                       "bound of the candidates run {} (best period / bound {:.3f})\n",
                        best.run->processors, start_processor(platform, best.candidate), boards_name(platform, best.candidate),
+                       layout_words(best.candidate),
                        buffering_name(best.candidate), to_string(best.candidate.priority), us(best.run->period), us(best.run->latency),
                        us(r.bound), static_cast<double>(best.run->period.count()) / static_cast<double>(r.bound.count()));
     if (!rep.written.empty()) out += fmt::format("written: {} (tsim run {})\n", rep.written, rep.written);
@@ -268,7 +295,9 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "folded onto 1 .. the processors it needs, laid from every position of the pipeline order (start), single-\n"
         "and double-buffered; where tasks share a processor, with none, its F tasks or its B tasks at high priority\n"
         "(column high: -, F, B); on a platform of several boards, on the 1 .. all boards nearest the host along the\n"
-        "cables (column boards); the C004s configured for each.\n"
+        "cables (column boards); for the prediction version also split placements (column layout: folded, or\n"
+        "splitF+B: F_1..F_N folded onto F processors, then B_N..B_1 onto the next B) and wrapped ones (wrapJ: B_1..B_J,\n"
+        "F_1..F_N, B_N..B_J+1, one task per processor); the C004s configured for each.\n"
         "Every candidate searched is simulated. Exhaustive when the space has at most --budget candidates;\n"
         "beyond, a seeded local search (the variant's own layout, then the neighbours of the Pareto front, then\n"
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
@@ -277,7 +306,7 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
         "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
-        "Not searched yet: placements other than the folded pipeline, other crossbar settings than the greedy's,\n"
+        "Not searched yet: placements other than the folded, split and wrapped ones, other crossbar settings than the greedy's,\n"
         "the order of tasks of one priority on a shared processor (topologies/explore/README.md, \"The design space\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "tsim/explore/board_subset.hpp"
+#include "tsim/explore/split_layout.hpp"
 #include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/placement.hpp"
 #include "tsim/network/routing.hpp"
@@ -50,6 +51,29 @@ std::string start_processor(const Platform& platform, const Candidate& candidate
 std::vector<std::string> candidate_boards(const Platform& platform, const Candidate& candidate) {
     return board_names(first_boards(platform, candidate.boards));
 }
+
+std::string_view to_string(Layout layout) {
+    switch (layout) {
+        case Layout::folded: return "folded";
+        case Layout::split: return "split";
+        case Layout::wrapped: return "wrapped";
+    }
+    return "?";
+}
+
+namespace {
+
+// The candidates of one layout on `m` processors, every task low, all boards.
+std::vector<Candidate> layout_space(Layout layout, Variant variant, std::size_t joints, std::size_t m) {
+    switch (layout) {
+        case Layout::folded: return design_space(variant, joints, m);
+        case Layout::split: return split_space(variant, joints, m);
+        case Layout::wrapped: return wrapped_space(variant, joints, m);
+    }
+    return {};
+}
+
+}  // namespace
 
 std::string_view to_string(SharedPriority priority) {
     switch (priority) {
@@ -93,36 +117,45 @@ std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints)
     const Platform& full = base.platform;
     const auto nearest = boards_by_distance(full);
     std::vector<Candidate> out;
-    for (std::size_t k = 1; k <= std::max<std::size_t>(1, full.boards.size()); ++k) {
-        const Platform platform = first_boards(full, k);
-        const auto order = generated_order(platform, link_graph(platform));
-        // The k-th nearest board's index in the truncated platform (boards keep the file's order).
-        std::size_t last = 0;
-        for (std::size_t j = 0; j + 1 < k; ++j) last += nearest[j] < nearest[k - 1] ? 1 : 0;
-        for (Candidate c : design_space(base.variant, joints, platform.processors.size())) {
-            if (k > 1 && !reaches_board(platform, order, c, last)) continue;
-            c.boards = k;
-            out.push_back(c);
-            if (!shares_a_processor(base.variant, joints, c.processors)) continue;
-            for (const SharedPriority p : {SharedPriority::forward, SharedPriority::backward}) {
-                c.priority = p;
+    // Folded first, then split, then wrapped: the folded candidates keep their indices (and
+    // records) whatever the other families add.
+    for (const Layout layout : {Layout::folded, Layout::split, Layout::wrapped})
+        for (std::size_t k = 1; k <= std::max<std::size_t>(1, full.boards.size()); ++k) {
+            const Platform platform = first_boards(full, k);
+            const auto order = generated_order(platform, link_graph(platform));
+            // The k-th nearest board's index in the truncated platform (boards keep the file's order).
+            std::size_t last = 0;
+            for (std::size_t j = 0; j + 1 < k; ++j) last += nearest[j] < nearest[k - 1] ? 1 : 0;
+            const std::size_t m = platform.processors.size();
+            for (Candidate c : layout_space(layout, base.variant, joints, m)) {
+                if (k > 1 && !reaches_board(platform, order, c, last)) continue;
+                c.boards = k;
                 out.push_back(c);
+                // A split or wrapped processor holds tasks of one kind only: no priority to choose.
+                if (layout != Layout::folded || !shares_a_processor(base.variant, joints, c.processors)) continue;
+                for (const SharedPriority p : {SharedPriority::forward, SharedPriority::backward}) {
+                    c.priority = p;
+                    out.push_back(c);
+                }
             }
         }
-    }
     return out;
 }
 
 std::string space_dimensions(const std::vector<Candidate>& space) {
     std::size_t fewest = space.empty() ? 0 : space.front().processors, most = 0, boards = 1;
-    bool priorities = false;
+    bool priorities = false, split = false, wrapped = false;
     for (const auto& c : space) {
         fewest = std::min(fewest, c.processors);
         most = std::max(most, c.processors);
         boards = std::max(boards, c.boards);
         priorities = priorities || c.priority != SharedPriority::none;
+        split = split || c.layout == Layout::split;
+        wrapped = wrapped || c.layout == Layout::wrapped;
     }
-    return fmt::format("P = {}..{} processors from every start, single or double buffering{}, {}", fewest, most,
+    return fmt::format("P = {}..{} processors from every start, {}{}single or double buffering{}, {}", fewest, most,
+                       split ? "folded or split (F tasks on P_F processors, then B tasks on the next P_B), " : "",
+                       wrapped ? "or wrapped (B_1..B_j, F_1..F_N, B_N..B_j+1), " : "",
                        priorities ? ", F or B tasks of a shared processor at high priority" : "",
                        boards > 1 ? fmt::format("1..{} boards", boards) : std::string("1 board"));
 }
@@ -133,7 +166,11 @@ VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidat
     const Platform platform = v.platform;
     const LinkGraph graph = link_graph(platform);
     const auto order = generated_order(platform, graph);
-    const auto slots = generated_slots(base.variant, joints, candidate.processors, true);
+    // Each task's position from the start: the folded generated slots, or the split runs'.
+    const auto slots = candidate.layout == Layout::split
+                           ? std::optional(split_offsets(joints, candidate.forward, candidate.processors - candidate.forward))
+                       : candidate.layout == Layout::wrapped ? std::optional(wrapped_offsets(joints, candidate.wrap))
+                                                             : generated_slots(base.variant, joints, candidate.processors, true);
     MappingSpec m;
     m.where = base.mapping.where;
     m.buffering = candidate.buffering;

@@ -51,7 +51,8 @@ void check_settings(const std::string& path, const Json& line, const RecordSetti
 Json record_json(std::size_t index, const Evaluated& e) {
     Json j = {{"index", index}, {"processors", e.candidate.processors}, {"start", e.candidate.start},
               {"buffering", std::string(to_string(e.candidate.buffering))},
-              {"priority", std::string(to_string(e.candidate.priority))}, {"boards", e.candidate.boards}};
+              {"priority", std::string(to_string(e.candidate.priority))}, {"boards", e.candidate.boards},
+              {"layout", std::string(to_string(e.candidate.layout))}, {"forward", e.candidate.forward}, {"wrap", e.candidate.wrap}};
     if (!e.run) {
         j["deadlock"] = true;
         return j;
@@ -73,7 +74,9 @@ Evaluated record_of(const std::string& path, std::size_t line_number, const Json
         const Candidate& c = space[index];
         if (j.at("processors").get<std::size_t>() != c.processors || j.at("start").get<std::size_t>() != c.start ||
             j.at("buffering").get<std::string>() != to_string(c.buffering) ||
-            j.at("priority").get<std::string>() != to_string(c.priority) || j.at("boards").get<std::size_t>() != c.boards)
+            j.at("priority").get<std::string>() != to_string(c.priority) || j.at("boards").get<std::size_t>() != c.boards ||
+            j.at("layout").get<std::string>() != to_string(c.layout) || j.at("forward").get<std::size_t>() != c.forward ||
+            j.at("wrap").get<std::size_t>() != c.wrap)
             throw InputError(path, where, fmt::format("candidate {} is not the design space's candidate {} (another version of tsim?)", index, index));
         Evaluated e{c, std::nullopt};
         if (j.value("deadlock", false)) return e;

@@ -17,6 +17,15 @@ std::uint64_t splitmix64(std::uint64_t& state) {
     return z ^ (z >> 31);
 }
 
+// Two split candidates are neighbours only if their P_F are within one (P being within one too),
+// two wrapped ones if their j are; candidates of two layouts, by P, start and boards alone, so
+// that the search crosses layouts.
+bool same_split(const Candidate& a, const Candidate& b) {
+    const auto near = [](std::size_t x, std::size_t y) { return x + 1 >= y && x <= y + 1; };
+    if (a.layout != b.layout || a.layout == Layout::folded) return true;
+    return near(a.forward, b.forward) && near(a.wrap, b.wrap);
+}
+
 // The heuristic's state: which candidates of the space have run, and their results.
 class LocalSearch {
 public:
@@ -32,7 +41,7 @@ public:
             std::size_t most = 0;
             for (const auto& c : space_) most = std::max(most, c.processors);
             for (std::size_t k = 0; k < space_.size(); ++k)
-                if (space_[k].processors == most && space_[k].start == 0) add(k);
+                if (space_[k].processors == most && space_[k].start == 0 && space_[k].layout == Layout::folded) add(k);
             return round;
         }
         const auto ordered = in_space_order();
@@ -40,7 +49,9 @@ public:
         for (const std::size_t f : pareto_front(ordered, limits_.objective)) {
             const Candidate& c = ordered[f].candidate;
             for (std::size_t k = 0; k < space_.size(); ++k)
-                if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start) && near(space_[k].boards, c.boards)) add(k);
+                if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start) && near(space_[k].boards, c.boards) &&
+                    same_split(space_[k], c))
+                    add(k);
         }
         if (!round.empty()) return round;
         std::vector<std::size_t> left;

@@ -16,8 +16,11 @@
 // boards). design_space(Variant, ...) gives one board count's placements and buffering;
 // design_space(VariantSpec, ...) the whole space: for fast9x2's prediction version of a 6-joint
 // arm 90 placements x 3 on one board + 210 reaching the second (196 of them shared, x 3) = 872;
-// search.hpp decides which are run, none is estimated. Not searched yet: other placements than
-// the folded pipeline, the order of tasks of one priority on a shared processor (F before B, the
+// search.hpp decides which are run, none is estimated. After them the split placements of the
+// prediction version (split_layout.hpp: F tasks on P_F processors, then B tasks on P_B), on
+// 1 .. its boards, 432 x 2 buffering = 864 more on fast9x2, then the wrapped ones (j = 1..N-1
+// from every start: 5 x 7 x 2 = 70 more): 1806. Not searched yet: other placements than these
+// three families, the order of tasks of one priority on a shared processor (F before B, the
 // order they are spawned in), crossbar settings other than the greedy's.
 #include <cstddef>
 #include <functional>
@@ -37,12 +40,22 @@ namespace tsim::topologies {
 enum class SharedPriority { none, forward, backward };
 std::string_view to_string(SharedPriority priority);
 
+// How the tasks are laid along the pipeline order: the generated placement folded (F_1 B_1 F_2
+// B_2 ..., the paper's), split (F_1 .. F_N on P_F processors, then B_N .. B_1 on the rest), or
+// wrapped (B_1 .. B_j, then F_1 .. F_N, then B_N .. B_{j+1}, one task per processor; both in
+// split_layout.hpp).
+enum class Layout { folded, split, wrapped };
+std::string_view to_string(Layout layout);
+
 struct Candidate {
     std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
     Buffering buffering = Buffering::single;
     std::size_t start = 0;       // the position along the pipeline order of the first slot
     SharedPriority priority = SharedPriority::none;
     std::size_t boards = 0;      // k: on the first k boards (first_boards); 0: all the platform's
+    Layout layout = Layout::folded;
+    std::size_t forward = 0;     // split: P_F, the processors of the F tasks (the B tasks' are P - P_F); folded: 0
+    std::size_t wrap = 0;        // wrapped: j, the B tasks laid before the F tasks (B_1 .. B_j); otherwise 0
 };
 
 // The placements and buffering of `variant` on `platform_processors` processors in a fixed order
@@ -50,7 +63,9 @@ struct Candidate {
 std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::size_t platform_processors);
 // The whole space of `base` on its platform, in a fixed order: boards ascending, then as above,
 // each placement with its priorities (none, forward, backward; only none where no processor
-// runs two tasks). Of equal points the Pareto front keeps the first: fewer boards, low priority.
+// runs two tasks); then the split placements (split_space), boards ascending, every task low;
+// then the wrapped ones (wrapped_space) likewise.
+// Of equal points the Pareto front keeps the first: folded, fewer boards, low priority.
 std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints);
 
 // What a space searches, for the method sentence: "P = 1..12 processors from every start, single

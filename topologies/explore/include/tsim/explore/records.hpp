@@ -3,7 +3,7 @@
 // DIR, so that an interrupted search resumes and shards can share their work (topologies/explore/README.md,
 // "Resuming and sharding"). A records file is JSON lines:
 //     {"tsim_explore_records":1,"experiment":"...","fingerprint":"...","variant":"prediction",...}
-//     {"index":17,"processors":3,"start":0,"buffering":"double","priority":"none","boards":0,"run":{"processors":3,"period_ps":...}}
+//     {"index":17,"processors":3,"start":0,"buffering":"double","priority":"none","boards":0,"layout":"folded","forward":0,"wrap":0,"run":{"processors":3,"period_ps":...}}
 // The first line holds the settings the results depend on or that decide which candidates run
 // (experiment and its fingerprint, variant, objective, feeding, budget, seed, samples); a file
 // written with other settings is refused. Then one line per candidate simulated, by its index in

@@ -7,11 +7,11 @@
 // "tsim explore"), in rounds whose candidates depend only on the results of earlier rounds (so
 // the result is the same whatever the threads):
 //   1. the candidates of the variant's own layout (P = the processors it needs, from the host's
-//      processor, single- and then double-buffered, each priority): never worse than the
-//      generated mapping;
+//      processor, folded, single- and then double-buffered, each priority): never worse than
+//      the generated mapping;
 //   2. the unevaluated neighbours (P, start and boards each within one of a point's, either
-//      buffering, any priority) of every point of the current front, in candidate order: the
-//      front moves where it improves;
+//      buffering, any priority, any layout; between two split ones P_F, two wrapped ones j, within one too) of
+//      every point of the current front, in candidate order: the front moves where it improves;
 //   3. when no front point has an unevaluated neighbour, one unevaluated candidate drawn with
 //      the seed (splitmix64), so a small budget still spreads over the space.
 // It stops when `budget` candidates have run. The seed is used only in step 3.
