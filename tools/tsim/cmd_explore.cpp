@@ -296,8 +296,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "and double-buffered; where tasks share a processor, with none, its F tasks or its B tasks at high priority\n"
         "(column high: -, F, B); on a platform of several boards, on the 1 .. all boards nearest the host along the\n"
         "cables (column boards); for the prediction version also split placements (column layout: folded, or\n"
-        "splitF+B: F_1..F_N folded onto F processors, then B_N..B_1 onto the next B) and wrapped ones (wrapJ: B_1..B_J,\n"
-        "F_1..F_N, B_N..B_J+1, one task per processor); the C004s configured for each.\n"
+        "splitF+B: F_1..F_N folded onto F processors, then B_N..B_1 onto the next B) and wrapped ones (wrapJ:\n"
+        "B_1..B_J, F_1..F_N, B_N..B_J+1, one task per processor); the C004s configured for each.\n"
         "Every candidate searched is simulated. Exhaustive when the space has at most --budget candidates;\n"
         "beyond, a seeded local search (the variant's own layout, then the neighbours of the Pareto front, then\n"
         "picks drawn with --seed). Prints the candidates (period, latency, formula, ratio, lower bound), marks the\n"
@@ -306,8 +306,9 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
         "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
-        "Not searched yet: placements other than the folded, split and wrapped ones, other crossbar settings than the greedy's,\n"
-        "the order of tasks of one priority on a shared processor (topologies/explore/README.md, \"The design space\").\n"
+        "Not searched yet: placements other than the folded, split and wrapped ones, other crossbar settings than\n"
+        "the greedy's, the order of tasks of one priority on a shared processor (topologies/explore/README.md,\n"
+        "\"The design space\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
     auto o = std::make_shared<ExploreOptions>();

@@ -20,7 +20,7 @@ std::uint64_t splitmix64(std::uint64_t& state) {
 // Two split candidates are neighbours only if their P_F are within one (P being within one too),
 // two wrapped ones if their j are; candidates of two layouts, by P, start and boards alone, so
 // that the search crosses layouts.
-bool same_split(const Candidate& a, const Candidate& b) {
+bool near_layout(const Candidate& a, const Candidate& b) {
     const auto near = [](std::size_t x, std::size_t y) { return x + 1 >= y && x <= y + 1; };
     if (a.layout != b.layout || a.layout == Layout::folded) return true;
     return near(a.forward, b.forward) && near(a.wrap, b.wrap);
@@ -50,7 +50,7 @@ public:
             const Candidate& c = ordered[f].candidate;
             for (std::size_t k = 0; k < space_.size(); ++k)
                 if (near(space_[k].processors, c.processors) && near(space_[k].start, c.start) && near(space_[k].boards, c.boards) &&
-                    same_split(space_[k], c))
+                    near_layout(space_[k], c))
                     add(k);
         }
         if (!round.empty()) return round;
