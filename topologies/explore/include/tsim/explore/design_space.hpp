@@ -18,8 +18,10 @@
 // arm 90 placements x 4 on one board + 210 reaching the second (196 of them shared, x 4) = 1158;
 // search.hpp decides which are run, none is estimated. Where tasks of one priority share a
 // processor (every task low), which are spawned first: F (as the generated mappings) or B.
-// Not searched yet: other placements than the folded pipeline, crossbar settings other than the
-// greedy's.
+// After them the split placements of the prediction version (split_layout.hpp: F tasks on P_F
+// processors, then B tasks on P_B), on 1 .. its boards, 432 x 2 buffering = 864 more on fast9x2,
+// then the wrapped ones (j = 1..N-1 from every start: 5 x 7 x 2 = 70 more): 2092. Not searched
+// yet: other placements than these three families, crossbar settings other than the greedy's.
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -45,6 +47,13 @@ std::string_view to_string(SharedPriority priority);
 enum class SharedOrder { forward_first, backward_first };
 std::string_view to_string(SharedOrder order);
 
+// How the tasks are laid along the pipeline order: the generated placement folded (F_1 B_1 F_2
+// B_2 ..., the paper's), split (F_1 .. F_N on P_F processors, then B_N .. B_1 on the rest), or
+// wrapped (B_1 .. B_j, then F_1 .. F_N, then B_N .. B_{j+1}, one task per processor; both in
+// split_layout.hpp).
+enum class Layout { folded, split, wrapped };
+std::string_view to_string(Layout layout);
+
 struct Candidate {
     std::size_t processors = 0;  // P: the CPUs the tasks are folded onto
     Buffering buffering = Buffering::single;
@@ -52,6 +61,9 @@ struct Candidate {
     SharedPriority priority = SharedPriority::none;
     std::size_t boards = 0;      // k: on the first k boards (first_boards); 0: all the platform's
     SharedOrder order = SharedOrder::forward_first;
+    Layout layout = Layout::folded;
+    std::size_t forward = 0;     // split: P_F, the processors of the F tasks (the B tasks' are P - P_F); folded: 0
+    std::size_t wrap = 0;        // wrapped: j, the B tasks laid before the F tasks (B_1 .. B_j); otherwise 0
 };
 
 // The placements and buffering of `variant` on `platform_processors` processors in a fixed order
@@ -61,8 +73,9 @@ std::vector<Candidate> design_space(Variant variant, std::size_t joints, std::si
 // each placement with its priorities (none, forward, backward; only none where no processor
 // runs two tasks), then, where a processor runs two, every task low with its B tasks spawned
 // first (only then do an F and a B task share a processor at one priority: with F or B tasks
-// high, those of one priority are all F or all B). Of equal points the Pareto front keeps the
-// first: fewer boards, low priority, F first.
+// high, those of one priority are all F or all B); then the split placements (split_space),
+// boards ascending, every task low; then the wrapped ones (wrapped_space) likewise. Of equal
+// points the Pareto front keeps the first: folded, fewer boards, low priority, F first.
 std::vector<Candidate> design_space(const VariantSpec& base, std::size_t joints);
 
 // What a space searches, for the method sentence: "P = 1..12 processors from every start, single
