@@ -1,13 +1,13 @@
 $ tsim explore configs/experiments/fast9_puma560.json --variant prediction --budget 8 --seed 1
 fast9_puma560: prediction on fast9x2, free_running, objective period (times in microseconds)
 heuristic search: the design space of 2092 candidates (P = 1..12 processors from every start, folded or split (F tasks on P_F processors, then B tasks on the next P_B), or wrapped (B_1..B_j, F_1..F_N, B_N..B_j+1), single or double buffering, F or B tasks of a shared processor at high priority, F or B tasks of a shared processor spawned first, 1..2 boards) exceeds the budget of 8 runs, so a seeded local search (seed 1) simulated 8 of them: the variant's own layout, then the neighbours of the Pareto front, then seeded picks
-procs layout   boards start   buffering high first     period    latency    formula  ratio      bound  front
-   11 folded   a+b    a.T0    single    -    F         429.61    1429.62     389.86  1.102     362.55
-   11 folded   a+b    a.T0    single    F    F         422.02    1680.56     389.86  1.082     362.55
-   11 folded   a+b    a.T0    single    B    F         493.38    1571.84     389.86  1.266     362.55
-   11 folded   a+b    a.T0    single    -    B         429.61    1429.62     389.86  1.102     362.55
-   11 folded   a+b    a.T0    double    -    F         407.32    1607.63     209.90  1.941     362.55
-   11 folded   a+b    a.T0    double    F    F         407.10    1940.28     209.90  1.939     362.55  *
-   12 folded   a+b    a.T0    single    -    F         421.04    1456.03     389.86  1.080     287.85
-   12 folded   a+b    a.T0    double    -    F         309.03    1304.28     209.90  1.472     209.90  *
+procs layout     boards start   buffering high first     period    latency    formula  ratio      bound  front
+   11 folded     a+b    a.T0    single    -    F         429.61    1429.62     389.86  1.102     362.55
+   11 folded     a+b    a.T0    single    F    F         422.02    1680.56     389.86  1.082     362.55
+   11 folded     a+b    a.T0    single    B    F         493.38    1571.84     389.86  1.266     362.55
+   11 folded     a+b    a.T0    single    -    B         429.61    1429.62     389.86  1.102     362.55
+   11 folded     a+b    a.T0    double    -    F         407.32    1607.63     209.90  1.941     362.55
+   11 folded     a+b    a.T0    double    F    F         407.10    1940.28     209.90  1.939     362.55  *
+   12 folded     a+b    a.T0    single    -    F         421.04    1456.03     389.86  1.080     287.85
+   12 folded     a+b    a.T0    double    -    F         309.03    1304.28     209.90  1.472     209.90  *
 best: 12 processors from a.T0 on boards a+b, layout folded, double-buffered, high priority: none, spawned first: F: period 309.03, latency 1304.28; lowest bound of the candidates run 209.90 (best period / bound 1.472)

@@ -27,6 +27,15 @@ struct Setup {
     const VariantSpec& prediction() const { return experiment.variants[1]; }
 };
 
+// A candidate's files written to `dir` and read back as an experiment, the ordinary way.
+Experiment written_back(const CandidateFiles& files, const tsim::test::ScratchDir& dir) {
+    std::ofstream(dir / candidate_platform_file) << files.platform.dump();
+    std::ofstream(dir / candidate_mapping_file) << files.mapping.dump();
+    std::ofstream(dir / candidate_experiment_file) << files.experiment.dump();
+    const std::string path = dir / candidate_experiment_file;
+    return read_experiment(load_json_file(path), path);
+}
+
 // The experiment's 20 samples: fewer leave too short a steady window (at 8 some periods fall below
 // the bound, the start-up not yet over).
 constexpr std::size_t samples = 20;
@@ -56,15 +65,11 @@ TEST_CASE("beyond the budget the search runs exactly the budget, the variant's o
     REQUIRE(two.evaluated.size() == 7);
     std::size_t own_layout = 0;
     for (std::size_t k = 0; k < 7; ++k) {
-        CHECK(one.evaluated[k].candidate.processors == two.evaluated[k].candidate.processors);
-        CHECK(one.evaluated[k].candidate.buffering == two.evaluated[k].candidate.buffering);
-        CHECK(one.evaluated[k].candidate.start == two.evaluated[k].candidate.start);
-        CHECK(one.evaluated[k].candidate.priority == two.evaluated[k].candidate.priority);
-        CHECK(one.evaluated[k].candidate.boards == two.evaluated[k].candidate.boards);
-        CHECK(one.evaluated[k].candidate.order == two.evaluated[k].candidate.order);
+        const Candidate& c = one.evaluated[k].candidate;
+        CHECK(c == two.evaluated[k].candidate);  // every field: P, start, buffering, priority, boards, order, layout
         REQUIRE(one.evaluated[k].run.has_value() == two.evaluated[k].run.has_value());
         if (one.evaluated[k].run) CHECK(one.evaluated[k].run->period == two.evaluated[k].run->period);
-        if (one.evaluated[k].candidate.processors == 12 && one.evaluated[k].candidate.start == 0) ++own_layout;
+        if (c.layout == Layout::folded && c.processors == 12 && c.start == 0) ++own_layout;
     }
     CHECK(own_layout == 2);
     CHECK(one.front == two.front);
@@ -98,11 +103,7 @@ TEST_CASE("a candidate written as files runs under the ordinary experiment reade
         const VariantSpec v = candidate_variant(s.prediction(), c, s.robot.joints());
         const VariantRun ran = run_variant(s.experiment, v, s.robot, s.hardware, samples, Feeding::free_running);
         const CandidateFiles files = candidate_files(s.document, s.experiment, v, samples, dir.dir.string());
-        std::ofstream(dir / candidate_platform_file) << files.platform.dump();
-        std::ofstream(dir / candidate_mapping_file) << files.mapping.dump();
-        std::ofstream(dir / candidate_experiment_file) << files.experiment.dump();
-        const std::string path = dir / candidate_experiment_file;
-        const Experiment back = read_experiment(load_json_file(path), path);
+        const Experiment back = written_back(files, dir);
         REQUIRE(back.variants.size() == 1);
         CHECK_FALSE(back.variants[0].platform.crossbars_auto);
         CHECK(back.samples == samples);
@@ -141,11 +142,7 @@ TEST_CASE("a candidate whose B tasks spawned first change its period runs from i
     REQUIRE(b_first.period != f_first.period);
     const tsim::test::ScratchDir dir("explore_files_order");
     const CandidateFiles files = candidate_files(document, e, v, e.samples, dir.dir.string());
-    std::ofstream(dir / candidate_platform_file) << files.platform.dump();
-    std::ofstream(dir / candidate_mapping_file) << files.mapping.dump();
-    std::ofstream(dir / candidate_experiment_file) << files.experiment.dump();
-    const std::string path = dir / candidate_experiment_file;
-    const Experiment back = read_experiment(load_json_file(path), path);
+    const Experiment back = written_back(files, dir);
     REQUIRE(back.variants.size() == 1);
     const VariantRun again = run_variant(back, back.variants[0], load_robot(back.robot_path), load_hardware(back), back.samples,
                                          Feeding::host_fed);

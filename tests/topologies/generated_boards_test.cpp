@@ -32,7 +32,6 @@ std::string boards_error(const nlohmann::json& generate) {
     return error_of([&] { of_boards(generate); });
 }
 
-// "a.T8.2-b.T0.1" for each cable, in the platform's order.
 // An inline board of two transputers that names no cable ports.
 nlohmann::json duo_board() {
     return {{"name", "duo"}, {"part", {{"name", "IMS T805"}, {"links", 4}}},
@@ -40,6 +39,7 @@ nlohmann::json duo_board() {
             {"wires", {{{"from", "T0.2"}, {"to", "T1.1"}}}}};
 }
 
+// "a.T8.2-b.T0.1" for each cable, in the platform's order.
 std::vector<std::string> cables(const Platform& p) {
     std::vector<std::string> out;
     for (const auto& c : p.connections)

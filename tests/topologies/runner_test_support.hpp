@@ -3,8 +3,11 @@
 // variants run, and an arm of n general links on three cabled Fast9 boards.
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -106,5 +109,34 @@ inline std::vector<std::vector<double>> reference_torques(const Runs& r, Variant
     return out;
 }
 
+
+// The modified version's layout (F_i and B_i on the i-th processor of fast9x1) as an explicit
+// mapping: its F tasks at `forward` priority, its B tasks low, listing F1..F6 then B1..B6, or the
+// B tasks first (the order of the entries is the spawn order on each processor).
+inline VariantSpec modified_mapping(const Experiment& e, TaskPriority forward, bool backward_first = false) {
+    VariantSpec v = e.variants[2];
+    if (v.variant != Variant::modified) throw std::logic_error("the default job's third variant is not the modified version");
+    MappingSpec m;
+    m.where = v.mapping.where;
+    for (const TaskKind kind : backward_first ? std::array{TaskKind::backward, TaskKind::forward}
+                                              : std::array{TaskKind::forward, TaskKind::backward})
+        for (std::size_t i = 1; i <= 6; ++i)
+            m.entries.push_back({TaskId{kind, i}, fmt::format("a.T{}", i - 1), m.where,
+                                 kind == TaskKind::forward ? forward : TaskPriority::low});
+    v.mapping = m;
+    return v;
+}
+
+// The stretches of CPU time of process `name`, in time order: the transputer records one interval
+// per stretch it ran a process without a switch.
+inline std::vector<sim::Interval> compute_stretches(const sim::Recorder& r, const std::string& name) {
+    std::vector<sim::Interval> out;
+    for (const auto& i : r.intervals()) {
+        const auto& track = r.tracks()[i.track];
+        if (track.kind == sim::TrackKind::process && i.activity == sim::Activity::compute && track.name == name) out.push_back(i);
+    }
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.begin < b.begin; });
+    return out;
+}
 
 }  // namespace tsim::topologies::test

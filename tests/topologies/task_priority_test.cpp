@@ -22,34 +22,14 @@ namespace {
 
 constexpr std::size_t samples = 12;
 
-// The modified version's layout (F_i and B_i together on the i-th processor of fast9x1), written
-// as an explicit mapping whose F tasks run at `forward` priority.
-VariantSpec modified_with(const Experiment& e, TaskPriority forward) {
-    VariantSpec v = e.variants[2];
-    REQUIRE(v.variant == Variant::modified);
-    MappingSpec m;
-    m.where = v.mapping.where;
-    for (std::size_t i = 1; i <= 6; ++i) {
-        const std::string cpu = fmt::format("a.T{}", i - 1);
-        m.entries.push_back({TaskId{TaskKind::forward, i}, cpu, m.where, forward});
-        m.entries.push_back({TaskId{TaskKind::backward, i}, cpu, m.where, TaskPriority::low});
-    }
-    v.mapping = m;
-    return v;
-}
-
-// The stretches of CPU time (one interval each: the transputer records one per stretch it ran a
-// process without a switch) on the track of process `name`: all of them, and those exactly
-// `length` long.
+// The stretches of CPU time of process `name`: all of them, and those exactly `length` long.
 struct Stretches {
     std::size_t all = 0;
     std::size_t of_length = 0;
 };
 Stretches stretches(const tsim::sim::Recorder& r, const std::string& name, tsim::sim::Picoseconds length) {
     Stretches out;
-    for (const auto& i : r.intervals()) {
-        const auto& track = r.tracks()[i.track];
-        if (track.kind != tsim::sim::TrackKind::process || i.activity != tsim::sim::Activity::compute || track.name != name) continue;
+    for (const auto& i : tsim::topologies::test::compute_stretches(r, name)) {
         ++out.all;
         if (i.end - i.begin == length) ++out.of_length;
     }
@@ -64,7 +44,7 @@ TEST_CASE("a high priority task computes each sample in one stretch and interrup
     const auto robot = load_robot(e.robot_path);
     const auto hardware = load_hardware(e);
     const auto run = [&](TaskPriority forward) {
-        return run_variant(e, modified_with(e, forward), robot, hardware, samples, Feeding::free_running, true);
+        return run_variant(e, tsim::topologies::test::modified_mapping(e, forward), robot, hardware, samples, Feeding::free_running, true);
     };
     const VariantRun low = run(TaskPriority::low);
     const VariantRun high = run(TaskPriority::high);

@@ -26,28 +26,13 @@ namespace {
 
 constexpr std::size_t samples = 12;
 
-// The modified version's layout (F_i and B_i on the i-th processor of fast9x1) as an explicit
-// mapping, every task low, listing the F tasks first (F1..F6, B1..B6) or the B tasks first.
 VariantSpec modified_listing(const Experiment& e, bool backward_first) {
-    VariantSpec v = e.variants[2];
-    REQUIRE(v.variant == Variant::modified);
-    MappingSpec m;
-    m.where = v.mapping.where;
-    for (const TaskKind kind : backward_first ? std::array{TaskKind::backward, TaskKind::forward}
-                                              : std::array{TaskKind::forward, TaskKind::backward})
-        for (std::size_t i = 1; i <= 6; ++i) m.entries.push_back({TaskId{kind, i}, fmt::format("a.T{}", i - 1), m.where});
-    v.mapping = m;
-    return v;
+    return tsim::topologies::test::modified_mapping(e, TaskPriority::low, backward_first);
 }
 
 // The stretches of CPU time of process `name` (one recorder interval each), in time order.
 std::vector<tsim::sim::Interval> stretches(const tsim::sim::Recorder& r, const std::string& name) {
-    std::vector<tsim::sim::Interval> out;
-    for (const auto& i : r.intervals()) {
-        const auto& track = r.tracks()[i.track];
-        if (track.kind == tsim::sim::TrackKind::process && i.activity == tsim::sim::Activity::compute && track.name == name) out.push_back(i);
-    }
-    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.begin < b.begin; });
+    auto out = tsim::topologies::test::compute_stretches(r, name);
     REQUIRE_FALSE(out.empty());
     return out;
 }

@@ -185,21 +185,21 @@ std::string report_table(const Report& rep) {
     std::string out = fmt::format("{}: {} on {}, {}, objective {} (times in microseconds)\n{}\n", rep.experiment.name,
                                   to_string(rep.variant.variant), rep.variant.platform.name, rep.options.feeding,
                                   rep.options.objective, method_sentence(r, rep.limits));
-    out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "layout", "boards",
+    out += fmt::format("{:>5} {:<10} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10} {:>10} {:>10} {:>6} {:>10}  {}\n", "procs", "layout", "boards",
                        "start", "buffering", "high", "first", "period", "latency", "formula", "ratio", "bound", "front");
     const Platform& platform = rep.variant.platform;
     for (std::size_t k = 0; k < r.evaluated.size(); ++k) {
         const Evaluated& x = r.evaluated[k];
         const std::string start = start_processor(platform, x.candidate);
         if (!x.run) {
-            out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10}\n", x.candidate.processors, layout_name(x.candidate),
+            out += fmt::format("{:>5} {:<10} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10}\n", x.candidate.processors, layout_name(x.candidate),
                                boards_name(platform, x.candidate), start, buffering_name(x.candidate), high_name(x.candidate),
                                first_name(x.candidate), "deadlock");
             continue;
         }
         const bool on_front = std::find(r.front.begin(), r.front.end(), k) != r.front.end();
         const double ratio = static_cast<double>(x.run->period.count()) / static_cast<double>(x.run->formula.count());
-        out += fmt::format("{:>5} {:<8} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors,
+        out += fmt::format("{:>5} {:<10} {:<6} {:<7} {:<9} {:<4} {:<5} {:>10} {:>10} {:>10} {:>6.3f} {:>10}{}\n", x.run->processors,
                            layout_name(x.candidate), boards_name(platform, x.candidate), start, buffering_name(x.candidate),
                            high_name(x.candidate), first_name(x.candidate), us(x.run->period), us(x.run->latency), us(x.run->formula),
                            ratio, us(x.run->bound), on_front ? "  *" : "");

@@ -24,6 +24,29 @@ std::optional<std::size_t> Board::find(std::string_view transputer) const {
     return std::nullopt;
 }
 
+namespace {
+
+// The "cable_ports" object: each link must be a free link of the board (usage holds the others).
+BoardCablePorts read_cable_ports(const Board& board, const JsonReader& cable, LinkUsage& usage) {
+    allow_notes(cable);
+    const JsonReader links = cable.at("links");
+    BoardCablePorts ports{{}, Location::of(links)};
+    for (const auto& entry : links.as_array()) {
+        if (entry.value().is_null()) {
+            ports.links.emplace_back();
+            continue;
+        }
+        LinkEnd end = read_board_link(board, entry);
+        usage.take(end, Location::of(entry), "cable port");
+        ports.links.push_back(std::move(end));
+    }
+    if (ports.links.empty()) throw links.error("a board's cable ports need at least one entry");
+    cable.finish();
+    return ports;
+}
+
+}  // namespace
+
 Board read_board(const JsonReader& r) {
     Board board;
     board.where = Location::of(r);
@@ -91,23 +114,7 @@ Board read_board(const JsonReader& r) {
         host->finish();
         board.host = std::move(h);
     }
-    if (auto cable = r.find("cable_ports")) {
-        allow_notes(*cable);
-        const JsonReader links = cable->at("links");
-        BoardCablePorts ports{{}, Location::of(links)};
-        for (const auto& entry : links.as_array()) {
-            if (entry.value().is_null()) {
-                ports.links.emplace_back();
-                continue;
-            }
-            LinkEnd end = read_board_link(board, entry);
-            usage.take(end, Location::of(entry), "cable port");
-            ports.links.push_back(std::move(end));
-        }
-        if (ports.links.empty()) throw links.error("a board's cable ports need at least one entry");
-        cable->finish();
-        board.cable_ports = std::move(ports);
-    }
+    if (auto cable = r.find("cable_ports")) board.cable_ports = read_cable_ports(board, *cable, usage);
     r.finish();
     return board;
 }

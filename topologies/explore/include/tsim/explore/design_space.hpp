@@ -62,8 +62,10 @@ struct Candidate {
     std::size_t boards = 0;      // k: on the first k boards (first_boards); 0: all the platform's
     SharedOrder order = SharedOrder::forward_first;
     Layout layout = Layout::folded;
-    std::size_t forward = 0;     // split: P_F, the processors of the F tasks (the B tasks' are P - P_F); folded: 0
+    std::size_t forward = 0;     // split: P_F, the processors of the F tasks (the B tasks' are P - P_F); wrapped: N (one F task a processor); folded: 0
     std::size_t wrap = 0;        // wrapped: j, the B tasks laid before the F tasks (B_1 .. B_j); otherwise 0
+
+    friend bool operator==(const Candidate&, const Candidate&) = default;
 };
 
 // The placements and buffering of `variant` on `platform_processors` processors in a fixed order
