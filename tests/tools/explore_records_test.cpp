@@ -124,7 +124,7 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
         {{"--feeding", "host_fed"}, "recorded with --feeding \"free_running\", this run has \"host_fed\""},
         {{"--objective", "latency"}, "recorded with --objective \"period\", this run has \"latency\""},
         {{"--samples", "10"}, "recorded with --samples 20, this run has 10"},
-        {{"--set", "dt_s=0.002"}, "recorded with the experiment (after --set)"},
+        {{"--set", "dt_s=0.002"}, "recorded with the experiment (after --set) or a file it names"},
     };
     for (const auto& [more, message] : cases) {
         auto args = with(heuristic_args, {"--out", dir});
@@ -140,6 +140,27 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
         CHECK(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n') == 1);
         CHECK(o.stdout_text.empty());
     }
+}
+
+TEST_CASE("explore refuses records made before a file the experiment names was edited", "[explore][tools][errors]") {
+    // The experiment beside its own copy of the robot (the other files it names are built in).
+    const ScratchDir s("explore_inputs");
+    json document = json::parse(read_file(experiment));
+    document["robot"] = "robot.json";
+    write_text(s / "experiment.json", document.dump());
+    const std::string robot = read_file(std::string(TSIM_SOURCE_DIR) + "/configs/robots/puma560.json");
+    write_text(s / "robot.json", robot);
+    const std::string dir = s / "out";
+    const std::vector<std::string> args = {"explore", s / "experiment.json", "--budget", "6", "--out", dir};
+    const std::string first = run_ok(s, args);
+    CHECK(run_ok(s, args) == first);  // the same inputs: resumed
+    write_text(s / "robot.json", replaced(robot, "\"mass\": 17.4", "\"mass\": 17.5"));
+    const auto o = tsim::test::run_tsim(args, s.dir);
+    INFO(o.stderr_text);
+    CHECK(o.code == 2);
+    CHECK(o.stderr_text.find("tsim: error: " + dir + "/explore-records.jsonl: line 1: recorded with the experiment (after --set) or a "
+                             "file it names") == 0);
+    CHECK(o.stdout_text.empty());
 }
 
 TEST_CASE("explore refuses a record whose layout is not that of the design space's candidate", "[explore][tools][errors]") {

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -215,6 +217,21 @@ std::string report_table(const Report& rep) {
     return out;
 }
 
+// What the search's results depend on, as text for the records' fingerprint: the experiment
+// document after --set, and what the files it names hold (the platform with its boards inlined,
+// every hardware file with its overrides, the robot and the trajectory), so that records made
+// before one of them was edited are refused rather than resumed.
+std::string search_inputs(const nlohmann::json& document, const Experiment& e, const VariantSpec& v) {
+    const auto text_of = [](const std::string& path) {
+        if (const auto built_in = built_in_text(path)) return std::string(*built_in);
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    std::string out = document.dump() + "\n" + platform_document(v.platform).dump() + "\n";
+    for (const auto& [part, file] : e.hardware) out += part + " " + file.json.dump() + "\n";
+    return out + text_of(e.robot_path) + "\n" + text_of(e.trajectory_path);
+}
+
 // --out DIR made now: the records of the candidates go there as they are simulated.
 void make_out_dir(const std::string& dir) {
     std::error_code ec;
@@ -268,7 +285,7 @@ int explore(const ExploreOptions& o) {
     RoundEvaluator evaluator;
     if (!o.out.empty()) {
         make_out_dir(o.out);
-        const RecordSettings settings{o.experiment, fingerprint(document.dump()), o.variant, o.objective, o.feeding,
+        const RecordSettings settings{o.experiment, fingerprint(search_inputs(document, e, v)), o.variant, o.objective, o.feeding,
                                       o.budget, o.seed, samples};
         records = std::make_unique<CandidateRecords>(o.out, settings, shard, space);
         evaluator = records_evaluator(*records, shard, 2 * std::size_t{o.jobs}, simulated);

@@ -88,6 +88,18 @@ json listed_document(const json& generated, const Platform& p) {
     return doc;
 }
 
+json mapping_document(const MappingSpec& m) {
+    json doc = {{"kind", "mapping"}, {"buffering", std::string(to_string(m.buffering))}, {"tasks", json::array()}};
+    for (const auto& e : m.entries) {
+        doc["tasks"].push_back({{"task", task_name(e.task)}, {"processor", e.processor}});
+        if (e.priority == TaskPriority::high) doc["tasks"].back()["priority"] = "high";
+    }
+    if (m.queue_slots) doc["queue_slots"] = *m.queue_slots;
+    return doc;
+}
+
+}  // namespace
+
 json platform_document(const Platform& p) {
     json doc = document_at(p.where);
     if (doc.contains("generate")) {
@@ -102,18 +114,6 @@ json platform_document(const Platform& p) {
     doc["kind"] = "platform";
     return doc;
 }
-
-json mapping_document(const MappingSpec& m) {
-    json doc = {{"kind", "mapping"}, {"buffering", std::string(to_string(m.buffering))}, {"tasks", json::array()}};
-    for (const auto& e : m.entries) {
-        doc["tasks"].push_back({{"task", task_name(e.task)}, {"processor", e.processor}});
-        if (e.priority == TaskPriority::high) doc["tasks"].back()["priority"] = "high";
-    }
-    if (m.queue_slots) doc["queue_slots"] = *m.queue_slots;
-    return doc;
-}
-
-}  // namespace
 
 CandidateFiles candidate_files(const json& experiment_document, const Experiment& e, const VariantSpec& candidate,
                                std::size_t samples, const std::string& out_dir) {

@@ -37,7 +37,7 @@ Json settings_json(const RecordSettings& s, Shard shard) {
 void check_settings(const std::string& path, const Json& line, const RecordSettings& s, Shard shard) {
     const Json want = settings_json(s, shard);
     const auto option = [](const std::string& key) {
-        return key == "experiment" ? std::string("EXPERIMENT") : key == "fingerprint" ? std::string("the experiment (after --set)") : "--" + key;
+        return key == "experiment" ? std::string("EXPERIMENT") : key == "fingerprint" ? std::string("the experiment (after --set) or a file it names") : "--" + key;
     };
     for (const auto& [key, value] : want.items()) {
         if (key == "shard") continue;  // any shard's results are this search's

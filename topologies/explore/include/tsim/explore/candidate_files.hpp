@@ -27,6 +27,10 @@ inline constexpr const char* candidate_platform_file = "platform.json";
 inline constexpr const char* candidate_mapping_file = "mapping.json";
 inline constexpr const char* candidate_experiment_file = "experiment.json";
 
+// A platform as the listed document it is: its boards (those it has, board_subset.hpp) inlined, a
+// generated network of boards written out, its C004 connections as a list ("c004").
+nlohmann::json platform_document(const Platform& platform);
+
 // `candidate` is the variant as the candidate ran (candidate_variant); `experiment_document` the
 // explored experiment file's JSON, `experiment` that file read; the files go in `out_dir`.
 CandidateFiles candidate_files(const nlohmann::json& experiment_document, const Experiment& experiment,

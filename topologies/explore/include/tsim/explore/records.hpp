@@ -28,7 +28,7 @@ namespace tsim::topologies {
 
 struct RecordSettings {
     std::string experiment;        // the EXPERIMENT argument as given
-    std::uint64_t fingerprint = 0; // of the experiment document after --set
+    std::uint64_t fingerprint = 0; // of the experiment document after --set and the files it names (cmd_explore.cpp)
     std::string variant;
     std::string objective;
     std::string feeding;
