@@ -44,8 +44,7 @@ TEST_CASE("the simulated network returns the dynamics library's torques bit for 
                 const Runs r = run_all({{"precision", precision}, {"predictor", predictor}}, samples, feeding);
                 for (const auto& run : r.runs) {
                     INFO(to_string(run.variant));
-                    const auto want = std::string(precision) == "float" ? reference_torques<float>(r, run.variant, samples)
-                                                                        : reference_torques<double>(r, run.variant, samples);
+                    const auto want = reference_torques(r, run.variant, samples);
                     REQUIRE(run.tau.size() == samples);
                     for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
                 }
@@ -302,7 +301,7 @@ TEST_CASE("double buffering changes when messages travel, not what the host rece
         const Runs r = run_all(buffering_variants(), samples, feeding);
         for (const auto& run : r.runs) {
             INFO(to_string(run.variant) << " " << to_string(run.buffering) << " " << to_string(feeding));
-            const auto want = reference_torques<float>(r, run.variant, samples);
+            const auto want = reference_torques(r, run.variant, samples);
             for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
         }
     }

@@ -21,6 +21,7 @@
 #include "tsim/formats/trajectory_file.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/experiment_runner.hpp"
+#include "tsim/runner/library_torques.hpp"
 
 namespace tsim::topologies::test {
 
@@ -92,21 +93,8 @@ inline nlohmann::json general_arm(std::size_t n, std::string_view tag) {
 }
 
 // The torques dynamics::VariantRunner gives for the same experiment, sample by sample.
-template <class S>
 inline std::vector<std::vector<double>> reference_torques(const Runs& r, Variant v, std::size_t samples) {
-    // The wavefront is the exact algorithm: its reference is the sequential version.
-    const auto variant = v == Variant::sequential || v == Variant::wavefront ? dynamics::Variant::sequential
-                         : v == Variant::prediction                          ? dynamics::Variant::prediction
-                                                                             : dynamics::Variant::modified;
-    dynamics::VariantRunner<S> runner(dynamics::make_robot_model<S>(r.robot), variant, r.experiment.predictor);
-    const auto trajectory = open_trajectory(r.experiment.trajectory_path, r.robot.joints());
-    std::vector<std::vector<double>> out;
-    for (std::size_t k = 0; k < samples; ++k) {
-        const auto s = trajectory->at(static_cast<double>(k) * r.experiment.dt_s);
-        const auto tau = runner.step(dynamics::host_messages<S>(s.q, s.qd, s.qdd));
-        out.emplace_back(tau.begin(), tau.end());
-    }
-    return out;
+    return library_torques(r.experiment, r.robot, v, samples);
 }
 
 

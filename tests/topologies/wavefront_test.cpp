@@ -36,8 +36,7 @@ TEST_CASE("the wavefront schedule returns the exact sequential torques bit for b
                 const Runs r = run_all(changes, samples, feeding);
                 const VariantRun& run = r.runs.front();
                 REQUIRE(run.variant == Variant::wavefront);
-                const auto want = std::string(precision) == "float" ? reference_torques<float>(r, Variant::sequential, samples)
-                                                                    : reference_torques<double>(r, Variant::sequential, samples);
+                const auto want = reference_torques(r, Variant::sequential, samples);
                 for (std::size_t k = 0; k < samples; ++k) CHECK(run.tau[k] == want[k]);  // exact: the same operations
                 CHECK(run.processors == r.robot.joints());
             }

@@ -12,6 +12,7 @@ add_executable(tsim
   cmd_merge.cpp
   cmd_sweep.cpp
   sweep_metrics.cpp
+  shared_simulations.cpp
   cmd_commstime.cpp
   cmd_run.cpp
   run_report_writers.cpp

@@ -41,6 +41,7 @@ struct SweepCommandOptions {
     std::string out;
     unsigned jobs = 1;
     std::string shard = "1/1";
+    bool no_share = false;
 };
 
 // What an existing table holds.
@@ -110,8 +111,8 @@ private:
 // The experiment runner, with a deadlock naming the sweep run it happened in: its index and its
 // parameters' values, as in the table's row. The engine writes the runs before it, so the table
 // keeps them and a resumed sweep starts at this run.
-RunFunction naming_deadlocked_run(const Sweep& sweep) {
-    return [&sweep, run = experiment_run_function()](const SweepRun& r) {
+RunFunction naming_deadlocked_run(const Sweep& sweep, std::shared_ptr<SharedSimulations> shared) {
+    return [&sweep, run = experiment_run_function(std::move(shared))](const SweepRun& r) {
         try {
             return run(r);
         } catch (const SimulatedDeadlock& d) {
@@ -144,15 +145,21 @@ int run_sweep_command(const SweepCommandOptions& o) {
     options.shard = shard;
     options.done = done;
     options.progress = [&](std::size_t d, std::size_t total) { progress.update(d, total); };
-    const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep), options,
+    const auto shared = o.no_share ? nullptr : std::make_shared<SharedSimulations>();
+    const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared), options,
                                       [&](std::string_view header, std::string_view rows) {
                                           table.append(writer.text_for(header, rows));
                                       });
     // A shard with no run left still gets its table (for tsim merge): the identity line alone.
     if (!table.exists()) table.append(table_preamble(sweep, shard));
     progress.finish();
-    std::printf("%s\n", fmt::format("{}: {} runs written to {}{}", sweep.name, ran, o.out,
-                                    resumed ? fmt::format(" ({} were there already)", resumed) : "")
+    const std::size_t simulated = shared ? shared->simulations() : ran;
+    std::printf("%s\n", fmt::format("{}: {} runs written to {}{}{}", sweep.name, ran, o.out,
+                                    resumed ? fmt::format(" ({} were there already)", resumed) : "",
+                                    simulated < ran ? fmt::format("; {} simulations (the other runs differ from one of "
+                                                                  "them only in dt or the trajectory)",
+                                                                  simulated)
+                                                    : "")
                             .c_str());
     return exit_ok;
 }
@@ -174,6 +181,10 @@ void register_sweep(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--jobs", options->jobs, "runs simulated at once (threads)")
         ->check(CLI::Range(1u, 256u))
         ->capture_default_str();
+    cmd->add_flag("--no-share", options->no_share,
+                  "simulate every run: by default runs that differ only in dt or the trajectory share one "
+                  "simulation (the model's times do not depend on the samples' values; each run's torques "
+                  "are its own) and the table is the same bytes either way");
     cmd->add_option("--shard", options->shard, "k/n: run only the runs whose index i has i % n == k - 1")
         ->capture_default_str();
     cmd->callback([options, &runner] { runner = [options] { return run_sweep_command(*options); }; });

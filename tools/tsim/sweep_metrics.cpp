@@ -8,6 +8,7 @@
 #include "tsim/formats/experiment.hpp"
 #include "run_report_writers.hpp"
 #include "tsim/runner/experiment_runner.hpp"
+#include "tsim/runner/library_torques.hpp"
 #include "tsim/runner/run_report.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/sequential_baseline.hpp"
@@ -34,22 +35,35 @@ dynamics::TorqueError torque_error(const Experiment& e, const dynamics::Robot& r
     return error;
 }
 
-// The run report's row of each variant (run_report_writers.hpp), then the torque error.
-std::vector<MetricRow> run_experiment(const SweepRun& run) {
-    const Experiment e = read_experiment(run.experiment, run.file);
-    const dynamics::Robot robot = load_robot(e.robot_path);
+// Each variant of the run's experiment simulated, and the sequential version fed the same way
+// for the speedup.
+SimulatedRun simulate(const SweepRun& run, const Experiment& e, const dynamics::Robot& robot) {
     const HardwareSet hardware = load_hardware(e);
-    std::vector<VariantRun> runs;
+    SimulatedRun out;
     std::vector<Picoseconds> periods;
     for (const auto& v : e.variants) {
-        runs.push_back(run_variant(e, v, robot, hardware, e.samples, run.feeding));
-        periods.push_back(runs.back().period);
+        out.variants.push_back(run_variant(e, v, robot, hardware, e.samples, run.feeding));
+        periods.push_back(out.variants.back().period);
     }
-    // Speedup against the sequential version fed the same way.
-    const Picoseconds sequential = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
+    out.sequential = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
+    return out;
+}
+
+// The run report's row of each variant (run_report_writers.hpp), then the torque error. The
+// times come from the run's own simulation or from the shared one of the same system; the
+// torques from its own simulation, or else from the dynamics library (shared_simulations.hpp).
+std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* shared) {
+    const Experiment e = read_experiment(run.experiment, run.file);
+    const dynamics::Robot robot = load_robot(e.robot_path);
+    const auto own = [&] { return simulate(run, e, robot); };
+    const SharedSimulations::Result result =
+        shared ? shared->get(simulation_key(run, e), own) : SharedSimulations::Result{std::make_shared<SimulatedRun>(own()), true};
+    std::vector<VariantRun> runs = result.run->variants;
+    if (!result.simulated)
+        for (auto& r : runs) r.tau = library_torques(e, robot, r.variant, e.samples);
     RunReport report{run_report_header(e, robot.joints(), e.samples), {}};
     for (const auto& r : runs) {
-        const MeasuredRun measured[] = {{&r, speedup(sequential, r.period)}};
+        const MeasuredRun measured[] = {{&r, speedup(result.run->sequential, r.period)}};
         report.variants.push_back(variant_report(measured));
     }
     std::vector<MetricRow> rows;
@@ -70,6 +84,8 @@ std::vector<MetricRow> run_experiment(const SweepRun& run) {
 
 }  // namespace
 
-RunFunction experiment_run_function() { return run_experiment; }
+RunFunction experiment_run_function(std::shared_ptr<SharedSimulations> shared) {
+    return [shared = std::move(shared)](const SweepRun& run) { return run_experiment(run, shared.get()); };
+}
 
 }  // namespace tsim::tools

@@ -6,10 +6,15 @@
 // speedup, efficiency, the steady window, the breakdown, the component times at the formula's
 // joint, CPU and link utilisation), and the error of the
 // torques the host received against the exact sequential torques of the dynamics library.
+#include <memory>
+
+#include "shared_simulations.hpp"
 #include "tsim/sweep/sweep_engine.hpp"
 
 namespace tsim::tools {
 
-topologies::RunFunction experiment_run_function();
+// With `shared`, runs that simulate the same system share one simulation (shared_simulations.hpp);
+// with nullptr every run is simulated.
+topologies::RunFunction experiment_run_function(std::shared_ptr<SharedSimulations> shared);
 
 }  // namespace tsim::tools

@@ -2,6 +2,7 @@
 # processes, measurement, run report) and the sequential baseline.
 add_library(tsim_runner
   src/experiment_runner.cpp
+  src/library_torques.cpp
   src/measurement.cpp
   src/run_report.cpp
   src/period_bound.cpp

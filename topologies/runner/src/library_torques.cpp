@@ -1,0 +1,42 @@
+#include "tsim/runner/library_torques.hpp"
+
+#include "tsim/dynamics/variants.hpp"
+#include "tsim/formats/trajectory_file.hpp"
+
+namespace tsim::topologies {
+
+namespace {
+
+dynamics::Variant library_variant(Variant v) {
+    switch (v) {
+        case Variant::prediction: return dynamics::Variant::prediction;
+        case Variant::modified: return dynamics::Variant::modified;
+        case Variant::sequential:
+        case Variant::wavefront: return dynamics::Variant::sequential;
+    }
+    return dynamics::Variant::sequential;
+}
+
+template <class S>
+std::vector<std::vector<double>> torques(const Experiment& e, const dynamics::Robot& robot, Variant v, std::size_t samples) {
+    dynamics::VariantRunner<S> runner(dynamics::make_robot_model<S>(robot), library_variant(v), e.predictor);
+    const auto trajectory = open_trajectory(e.trajectory_path, robot.joints());
+    std::vector<std::vector<double>> out;
+    out.reserve(samples);
+    for (std::size_t k = 0; k < samples; ++k) {
+        const auto s = trajectory->at(static_cast<double>(k) * e.dt_s);
+        const auto tau = runner.step(dynamics::host_messages<S>(s.q, s.qd, s.qdd));
+        out.emplace_back(tau.begin(), tau.end());
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> library_torques(const Experiment& experiment, const dynamics::Robot& robot,
+                                                 Variant variant, std::size_t samples) {
+    return experiment.precision == Precision::single ? torques<float>(experiment, robot, variant, samples)
+                                                     : torques<double>(experiment, robot, variant, samples);
+}
+
+}  // namespace tsim::topologies
