@@ -107,13 +107,24 @@ TEST_CASE("when links are scarce the heavier message gets the direct link", "[cr
     CHECK(crossbar_connection_names(q) == std::vector<std::string>{"a.T0.3-a.T2.0", "a.T2.3-a.T6.0", "a.T4.0-a.T6.3"});
 }
 
-TEST_CASE("a platform that configures its C004s, or a hand-written mapping, is used as written", "[crossbar]") {
+TEST_CASE("a platform that configures its C004s is used as written", "[crossbar]") {
     Platform p = shipped("fast9x2");
-    CHECK(p.crossbars_auto);
-    MappingSpec explicit_mapping;
-    CHECK(program_platform(explicit_mapping, 6, p).connections.size() == p.connections.size());
     p.crossbars_auto = false;
     CHECK(program_platform(generated(Variant::prediction), 6, p).connections.size() == p.connections.size());
+}
+
+TEST_CASE("a hand-written mapping on a platform with auto C004s gets the connections of its placement", "[crossbar]") {
+    const Platform p = shipped("fast9x2");
+    REQUIRE(p.crossbars_auto);
+    // The generated prediction placement written out task by task: the same placement, so the
+    // same connections, whether the mapping was generated or written by hand.
+    const Placement placed = place_tasks(generated(Variant::prediction), 6, p, link_graph(p));
+    MappingSpec by_hand;
+    for (std::size_t t = 0; t < 12; ++t)
+        by_hand.entries.push_back({task_at(t, 6), p.node_name(placed.node_of_task[t]), {}, TaskPriority::low});
+    const auto made = crossbar_connection_names(program_platform(by_hand, 6, p));
+    CHECK(made == crossbar_connection_names(program_platform(generated(Variant::prediction), 6, p)));
+    CHECK(made.size() == 8);  // the ladder's rungs: F_i - F_i+1 and B_i - B_i+1 on each board
 }
 
 // The shipped experiment with every platform inline and its C004s left unconfigured ("c004": []).

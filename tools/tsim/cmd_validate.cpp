@@ -41,7 +41,7 @@ std::string describe(const Platform& p) {
     for (const auto& c : p.connections) ++count[static_cast<int>(c.kind)];
     std::string out = fmt::format("platform {}: {} board(s), {} processors, {} wires, {} cables, {} C004 connections{}, {}",
                                   p.name, p.boards.size(), p.processors.size(), count[0], count[1], count[2],
-                                  p.crossbars_auto ? " (auto: made for each generated mapping)" : "",
+                                  p.crossbars_auto ? " (auto: made for each mapping)" : "",
                                   p.has_host ? "host via " + p.host_adapter : std::string("no host"));
     const LinkGraph graph = link_graph(p);
     std::size_t start = 0;
@@ -116,7 +116,7 @@ std::string describe(const Experiment& e) {
         }
         out += fmt::format("\n  {}: {} on {}; {} messages per sample, {} of them forwarded, longest route {} links",
                            to_string(v.variant), describe(v.mapping), v.platform.name, p.messages.size(), relayed, hops);
-        if (v.platform.crossbars_auto && v.mapping.generate) out += "\n    C004 connections made: " + joined(crossbar_connection_names(platform));
+        if (v.platform.crossbars_auto) out += "\n    C004 connections made: " + joined(crossbar_connection_names(platform));
     }
     return out + defaults(e);
 }

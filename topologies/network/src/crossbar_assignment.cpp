@@ -83,7 +83,7 @@ std::vector<Connection> assign_crossbars(const Platform& platform, const std::ve
 }
 
 Platform program_platform(const MappingSpec& mapping, std::size_t joints, const Platform& platform) {
-    if (!platform.crossbars_auto || !mapping.generate) return platform;
+    if (!platform.crossbars_auto) return platform;
     const Placement placed = place_tasks(mapping, joints, platform, link_graph(platform));
     Platform out = platform;
     for (auto& c : assign_crossbars(platform, placed.node_of_task, joints)) out.connections.push_back(std::move(c));

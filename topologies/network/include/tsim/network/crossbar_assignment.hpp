@@ -1,8 +1,8 @@
 #pragma once
 // Configuring the C004 crossbars for the program. The Fast9 and the B008 carry a C004 so that the
 // links their boards do not wire can be switched to suit the program; a platform whose file does
-// not configure its C004s ("c004": "auto", the default) gets, for a generated mapping, the
-// connections that give the heaviest messages direct links.
+// not configure its C004s ("c004": "auto", the default) gets, for the mapping it runs (generated
+// or written by hand), the connections that give the heaviest messages direct links.
 //
 // The algorithm is greedy, heaviest first (topologies/formats/README.md, "C004 connections made for the
 // program"): the demand between two processors is the bytes per sample of every message between
@@ -32,9 +32,10 @@ namespace tsim::topologies {
 std::vector<Connection> assign_crossbars(const Platform& platform, const std::vector<std::size_t>& node_of_task,
                                          std::size_t joints);
 
-// The platform a mapping runs on: with "c004": "auto" and a generated mapping, `platform` plus
-// assign_crossbars's connections for the generated placement (laid along the fixed wiring, so the
-// connections do not move it); otherwise `platform` as written.
+// The platform a mapping runs on: with "c004": "auto", `platform` plus assign_crossbars's
+// connections for the mapping's placement (a generated one is laid along the fixed wiring and a
+// hand-written one names its processors, so the connections move neither); otherwise `platform`
+// as written.
 Platform program_platform(const MappingSpec& mapping, std::size_t joints, const Platform& platform);
 
 // "a.T0.3-a.T2.0", one per C004 connection of the platform, in connection order.
