@@ -1,5 +1,5 @@
 tsim_add_test(test_sweep
-  SOURCES sweep_format_test.cpp sweep_engine_test.cpp
+  SOURCES sweep_format_test.cpp sweep_engine_test.cpp sweep_systems_test.cpp
   LIBS tsim_runner tsim_sweep tsim_programs)
 # tsim sweep and tsim merge end to end on the real runner.
 tsim_add_test(test_sweep_tool

@@ -5,6 +5,8 @@
 // values would make the tables differ; and each run's torques are its own.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <latch>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +20,8 @@
 #include "shared_simulations.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/tsim_process.hpp"
+#include "tsim/sweep/sweep.hpp"
+#include "tsim/sweep/sweep_systems.hpp"
 #include "tsim/sweep/sweep_table.hpp"
 
 namespace {
@@ -78,21 +82,41 @@ TEST_CASE("runs that differ only in dt or the trajectory share one simulation, a
     }
 }
 
-TEST_CASE("a kept simulation is made once however many threads ask for it at once") {
-    SharedSimulations shared;
+namespace {
+
+// 4 dt x 2 link speeds: runs 0, 2, 4, 6 are system 0, runs 1, 3, 5, 7 system 1.
+tsim::topologies::Sweep two_systems() {
+    return tsim::topologies::parse_sweep(R"({"kind": "sweep", "experiment": ")" TSIM_SOURCE_DIR
+                                         R"(/configs/experiments/fast9_puma560.json",
+        "vary": {"dt": [0.001, 0.002, 0.003, 0.004], "link_speed_mbit_s": [10, 20]}})",
+                                         TSIM_SOURCE_DIR "/configs/sweeps/test.json");
+}
+
+SimulatedRun with_sequential(long long ps) {
+    SimulatedRun r;
+    r.sequential = tsim::sim::Picoseconds(ps);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("a system is simulated once however many of its runs ask at once, and the others wait for it") {
+    const auto sweep = two_systems();
+    SharedSimulations shared(tsim::topologies::SweepSystems(sweep, {}, {}));
+    std::latch asking(4);
     std::atomic<int> made{0};
     const auto simulate = [&] {
         ++made;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the others arrive meanwhile
-        SimulatedRun r;
-        r.sequential = tsim::sim::Picoseconds(42);
-        return r;
+        asking.wait();  // every run has asked before the simulation ends
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        return with_sequential(42);
     };
     std::atomic<int> simulated_here{0};
     std::vector<std::thread> threads;
-    for (int t = 0; t < 4; ++t)
-        threads.emplace_back([&] {
-            const auto result = shared.get("system", simulate);
+    for (const std::size_t run : {0, 2, 4, 6})
+        threads.emplace_back([&, run] {
+            asking.count_down();
+            const auto result = shared.get(run, simulate);
             if (result.simulated) ++simulated_here;
             CHECK(result.run->sequential == tsim::sim::Picoseconds(42));
         });
@@ -102,24 +126,24 @@ TEST_CASE("a kept simulation is made once however many threads ask for it at onc
     CHECK(shared.simulations() == 1);
 }
 
-TEST_CASE("a failed simulation is kept like a result, and a key evicted beyond the capacity is simulated again") {
-    SharedSimulations shared(2);
+TEST_CASE("a failed simulation is not shared: each of its system's runs simulates on its own") {
+    const auto sweep = two_systems();
+    SharedSimulations shared(tsim::topologies::SweepSystems(sweep, {}, {}));
     int made = 0;
     const auto failing = [&]() -> SimulatedRun {
         ++made;
-        throw std::runtime_error("deadlock");
+        throw std::runtime_error("trajectory too short");
     };
-    CHECK_THROWS_WITH(shared.get("a", failing), "deadlock");
-    CHECK_THROWS_WITH(shared.get("a", failing), "deadlock");
-    CHECK(made == 1);
+    CHECK_THROWS_WITH(shared.get(0, failing), "trajectory too short");
     const auto fine = [&] {
         ++made;
-        return SimulatedRun{};
+        return with_sequential(7);
     };
-    CHECK(shared.get("b", fine).simulated);
-    CHECK_FALSE(shared.get("b", fine).simulated);
-    CHECK(shared.get("c", fine).simulated);  // the third key: "a" is evicted
-    CHECK(shared.get("a", fine).simulated);
-    CHECK(made == 4);
-    CHECK(shared.simulations() == 4);
+    CHECK(shared.get(2, fine).simulated);  // run 2 is system 0's too: simulated, not the failure
+    CHECK(made == 2);
+    // System 1: simulated by its first run, shared by the three others, then forgotten.
+    CHECK(shared.get(1, fine).simulated);
+    for (const std::size_t run : {3, 5, 7}) CHECK_FALSE(shared.get(run, fine).simulated);
+    CHECK(made == 3);
+    CHECK(shared.simulations() == 3);
 }

@@ -28,6 +28,7 @@
 #include "sweep_metrics.hpp"
 #include "tsim/runner/experiment_runner.hpp"
 #include "tsim/sweep/sweep_engine.hpp"
+#include "tsim/sweep/sweep_systems.hpp"
 
 namespace tsim::tools {
 
@@ -126,6 +127,21 @@ RunFunction naming_deadlocked_run(const Sweep& sweep, std::shared_ptr<SharedSimu
     };
 }
 
+// The summary's note on shared simulations (topologies/sweep/README.md, "Shared simulations").
+std::string sharing_note(const SharedSimulations& shared, std::size_t ran) {
+    const SweepSystems& systems = shared.systems();
+    if (systems.sharing())
+        return shared.simulations() < ran ? fmt::format("; {} simulations (the other runs differ from one of them only "
+                                                        "in dt or the trajectory)",
+                                                        shared.simulations())
+                                          : "";
+    if (systems.open_at_most() == 0) return "";  // nothing varies dt or the trajectory alone
+    return fmt::format("; every run simulated: dt or the trajectory varies outside {} other combinations (more than "
+                       "{} simulations would wait for their later runs; put dt and the trajectory on the last axes "
+                       "to share them)",
+                       systems.open_at_most(), SweepSystems::default_max_open);
+}
+
 int run_sweep_command(const SweepCommandOptions& o) {
     const Shard shard = parse_shard(o.shard);
     const Sweep sweep = load_sweep(o.sweep);
@@ -145,7 +161,7 @@ int run_sweep_command(const SweepCommandOptions& o) {
     options.shard = shard;
     options.done = done;
     options.progress = [&](std::size_t d, std::size_t total) { progress.update(d, total); };
-    const auto shared = o.no_share ? nullptr : std::make_shared<SharedSimulations>();
+    const auto shared = o.no_share ? nullptr : std::make_shared<SharedSimulations>(SweepSystems(sweep, shard, done));
     const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared), options,
                                       [&](std::string_view header, std::string_view rows) {
                                           table.append(writer.text_for(header, rows));
@@ -153,13 +169,9 @@ int run_sweep_command(const SweepCommandOptions& o) {
     // A shard with no run left still gets its table (for tsim merge): the identity line alone.
     if (!table.exists()) table.append(table_preamble(sweep, shard));
     progress.finish();
-    const std::size_t simulated = shared ? shared->simulations() : ran;
     std::printf("%s\n", fmt::format("{}: {} runs written to {}{}{}", sweep.name, ran, o.out,
                                     resumed ? fmt::format(" ({} were there already)", resumed) : "",
-                                    simulated < ran ? fmt::format("; {} simulations (the other runs differ from one of "
-                                                                  "them only in dt or the trajectory)",
-                                                                  simulated)
-                                                    : "")
+                                    shared ? sharing_note(*shared, ran) : "")
                             .c_str());
     return exit_ok;
 }

@@ -1,46 +1,32 @@
 #include "shared_simulations.hpp"
 
-#include <set>
 #include <utility>
-
-#include "tsim/formats/json_reader.hpp"
 
 namespace tsim::tools {
 
-using namespace tsim::topologies;
-
-std::string simulation_key(const SweepRun& run, const Experiment& e) {
-    nlohmann::json document = run.experiment;
-    document.erase("dt_s");
-    document.erase("trajectory");
-    std::set<std::string> files{run.file, e.robot_path};
-    for (const auto& v : e.variants) {
-        files.insert(v.mapping.where.file);
-        files.insert(v.platform.where.file);
-        for (const auto& b : v.platform.boards) files.insert(b.board.where.file);
+SharedSimulations::Result SharedSimulations::own(const std::function<SimulatedRun()>& simulate) {
+    {
+        std::lock_guard lock(mutex_);
+        ++simulations_;
     }
-    files.erase(e.trajectory_path);  // a trajectory's only role is the samples' values
-    std::string key = std::string(to_string(run.feeding)) + "\n" + document.dump() + "\n";
-    for (const auto& f : files) key += f + "\n" + load_json_file(f).dump() + "\n";
-    for (const auto& [part, file] : e.hardware) key += part + " " + file.json.dump() + "\n";
-    return key;
+    return {std::make_shared<const SimulatedRun>(simulate()), true};
 }
 
-SharedSimulations::Result SharedSimulations::get(const std::string& key, const std::function<SimulatedRun()>& simulate) {
+SharedSimulations::Result SharedSimulations::get(std::size_t index, const std::function<SimulatedRun()>& simulate) {
+    if (!systems_.sharing()) return own(simulate);
+    const std::size_t system = systems_.system_of(index);
     std::promise<std::shared_ptr<const SimulatedRun>> promise;
     {
         std::unique_lock lock(mutex_);
-        if (const auto it = kept_.find(key); it != kept_.end()) {
-            const Kept kept = it->second;
+        if (const auto it = kept_.find(system); it != kept_.end()) {
+            const Made made = it->second.made;
+            if (--it->second.runs_left == 0) kept_.erase(it);
             lock.unlock();
-            return {kept.get(), false};
+            if (auto run = made.get()) return {std::move(run), false};
+            return own(simulate);  // the first run's simulation failed: fail (or not) on its own
         }
-        kept_.emplace(key, promise.get_future().share());
-        order_.push_back(key);
-        if (order_.size() > capacity_) {
-            kept_.erase(order_.front());
-            order_.pop_front();
-        }
+        const std::size_t runs = systems_.runs_of(system);
+        if (runs > 1) kept_.emplace(system, Kept{promise.get_future().share(), runs - 1});
         ++simulations_;
     }
     try {
@@ -50,7 +36,7 @@ SharedSimulations::Result SharedSimulations::get(const std::string& key, const s
         promise.set_value(std::move(kept));
         return {std::move(made), true};
     } catch (...) {
-        promise.set_exception(std::current_exception());
+        promise.set_value(nullptr);
         throw;
     }
 }

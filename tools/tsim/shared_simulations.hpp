@@ -1,33 +1,24 @@
 #pragma once
-// Runs of a sweep that simulate the same system share one simulation: runs that differ only in the
-// sample period dt or the trajectory (benchmark_1000.json's 25 values of dt over 40 systems, a
-// predictor-error study over dt) give the same simulated times, because the model's timing does not
-// depend on the values a task computes: each task's generated code is timed once per process, not
-// per sample (topologies/runner/src/task_programs.hpp), and a message's size is set by its kind
-// (paper Table 2). So the first run of a system is simulated and the others take its times; each
-// run's torques are then its own, computed by the dynamics library (library_torques.hpp), which
-// gives the simulated network's torques bit for bit. The table is the same bytes either way
-// (`tsim sweep --no-share` simulates every run; tests/sweep/shared_simulations_test.cpp compares).
-//
-// The key is the text of everything the run's experiment reads except dt and the trajectory: the
-// experiment document after its edits, and every file it names (platforms, boards, mappings, robot)
-// and every hardware file with its overrides, whole. So a key can only be too specific, never
-// shared by two systems that differ. The last `capacity` keys are kept (memory stays bounded at any
-// sweep size; an evicted system is simulated again, with the same result).
+// Runs of a sweep that simulate the same system share one simulation (which runs those are:
+// topologies/sweep/sweep_systems.hpp). The first of a system's runs to get here simulates it; the
+// others take its times, and each run's torques are its own, computed by the dynamics library
+// (library_torques.hpp), which gives the simulated network's torques bit for bit. So the table is
+// the same bytes as with every run simulated (`tsim sweep --no-share`;
+// tests/sweep/shared_simulations_test.cpp compares them). A simulation is kept until the last of
+// its system's runs has taken it, so each system is simulated once and the count of simulations
+// does not depend on --jobs; a failed one (bad input, a deadlock) is not kept, each run then
+// simulates and fails on its own, as without sharing.
 #include <cstddef>
-#include <deque>
 #include <functional>
 #include <future>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <vector>
 
-#include "tsim/formats/experiment.hpp"
 #include "tsim/kernel/time.hpp"
 #include "tsim/runner/variant_run.hpp"
-#include "tsim/sweep/sweep.hpp"
+#include "tsim/sweep/sweep_systems.hpp"
 
 namespace tsim::tools {
 
@@ -37,31 +28,32 @@ struct SimulatedRun {
     sim::Picoseconds sequential;
 };
 
-// The text a run's simulation depends on (above): two runs with equal keys simulate the same system.
-std::string simulation_key(const topologies::SweepRun& run, const topologies::Experiment& experiment);
-
 class SharedSimulations {
 public:
-    static constexpr std::size_t default_capacity = 128;
-    explicit SharedSimulations(std::size_t capacity = default_capacity) : capacity_(capacity) {}
+    explicit SharedSimulations(topologies::SweepSystems systems) : systems_(std::move(systems)) {}
 
     struct Result {
         std::shared_ptr<const SimulatedRun> run;
         bool simulated = false;  // by this call; else shared, and the runs' torques are cleared
     };
-    // The simulation of `key`: made by `simulate` on this thread if no kept one has that key, else
-    // the kept one (waiting while another thread makes it). A failure (a deadlock, bad input) is
-    // kept like a result: the same system fails the same way.
-    Result get(const std::string& key, const std::function<SimulatedRun()>& simulate);
+    // The simulation of the system of run `index`: made by `simulate` on this thread, or the one
+    // another of the system's runs made (waiting while it is made).
+    Result get(std::size_t index, const std::function<SimulatedRun()>& simulate);
     // How many simulations get has made.
     std::size_t simulations() const;
+    const topologies::SweepSystems& systems() const noexcept { return systems_; }
 
 private:
-    using Kept = std::shared_future<std::shared_ptr<const SimulatedRun>>;
+    using Made = std::shared_future<std::shared_ptr<const SimulatedRun>>;  // nullptr: it failed
+    struct Kept {
+        Made made;
+        std::size_t runs_left = 0;  // runs of the system still to take it
+    };
+    Result own(const std::function<SimulatedRun()>& simulate);
+
+    topologies::SweepSystems systems_;
     mutable std::mutex mutex_;
-    std::map<std::string, Kept, std::less<>> kept_;
-    std::deque<std::string> order_;  // keys, oldest first
-    std::size_t capacity_;
+    std::map<std::size_t, Kept> kept_;  // by system
     std::size_t simulations_ = 0;
 };
 

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "tsim/dynamics/torque_error.hpp"
-#include "tsim/dynamics/variants.hpp"
 #include "tsim/formats/experiment.hpp"
 #include "run_report_writers.hpp"
 #include "tsim/runner/experiment_runner.hpp"
@@ -12,7 +11,6 @@
 #include "tsim/runner/run_report.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/sequential_baseline.hpp"
-#include "tsim/formats/trajectory_file.hpp"
 
 namespace tsim::tools {
 
@@ -21,17 +19,11 @@ namespace {
 using namespace tsim::topologies;
 using sim::Picoseconds;
 
-// The torques the host received against the exact (sequential, double) torques of the
-// experiment's samples, by the dynamics library.
-dynamics::TorqueError torque_error(const Experiment& e, const dynamics::Robot& robot, const std::vector<std::vector<double>>& tau) {
-    dynamics::VariantRunner<double> exact(dynamics::make_robot_model<double>(robot), dynamics::Variant::sequential,
-                                          dynamics::Predictor::hold);
-    const auto trajectory = open_trajectory(e.trajectory_path, robot.joints());
+// The torques the host received against the exact torques of the experiment's samples: the
+// sequential version in double precision, by the dynamics library.
+dynamics::TorqueError torque_error(const std::vector<std::vector<double>>& exact, const std::vector<std::vector<double>>& tau) {
     dynamics::TorqueError error;
-    for (std::size_t k = 0; k < tau.size(); ++k) {
-        const dynamics::JointState s = trajectory->at(static_cast<double>(k) * e.dt_s);
-        error.add(tau[k], exact.step(dynamics::host_messages<double>(s.q, s.qd, s.qdd)));
-    }
+    for (std::size_t k = 0; k < tau.size(); ++k) error.add(tau[k], exact[k]);
     return error;
 }
 
@@ -57,7 +49,7 @@ std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* sh
     const dynamics::Robot robot = load_robot(e.robot_path);
     const auto own = [&] { return simulate(run, e, robot); };
     const SharedSimulations::Result result =
-        shared ? shared->get(simulation_key(run, e), own) : SharedSimulations::Result{std::make_shared<SimulatedRun>(own()), true};
+        shared ? shared->get(run.index, own) : SharedSimulations::Result{std::make_shared<SimulatedRun>(own()), true};
     std::vector<VariantRun> runs = result.run->variants;
     if (!result.simulated)
         for (auto& r : runs) r.tau = library_torques(e, robot, r.variant, e.samples);
@@ -66,11 +58,14 @@ std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* sh
         const MeasuredRun measured[] = {{&r, speedup(result.run->sequential, r.period)}};
         report.variants.push_back(variant_report(measured));
     }
+    Experiment exact = e;
+    exact.precision = Precision::double_;
+    const auto exact_tau = library_torques(exact, robot, Variant::sequential, e.samples);
     std::vector<MetricRow> rows;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const VariantReport& v = report.variants[k];
         MetricRow row = sweep_row(report, v, v.runs.front());
-        const dynamics::TorqueError error = torque_error(e, robot, runs[k].tau);
+        const dynamics::TorqueError error = torque_error(exact_tau, runs[k].tau);
         row.insert(row.end(), {
                                   {"tau_error_max_Nm", format_number(error.max_abs())},
                                   {"tau_error_rms_Nm", format_number(error.rms_abs())},

@@ -3,6 +3,7 @@
 add_library(tsim_sweep
   src/sweep.cpp
   src/sweep_engine.cpp
+  src/sweep_systems.cpp
   src/sweep_parameters.cpp
   src/sweep_table.cpp
 )
