@@ -61,6 +61,20 @@ std::set<std::pair<std::string, std::string>> joined_pairs(const std::vector<std
     return pairs;
 }
 
+// The ladder is the default job on other files: every setting of the run besides the platform and
+// the mapping is the same, so the comparisons below run one job two ways.
+void require_same_job(const Shipped& d, const Shipped& l) {
+    REQUIRE(d.experiment.samples == l.experiment.samples);
+    REQUIRE(d.experiment.dt_s == l.experiment.dt_s);
+    REQUIRE(d.experiment.precision == l.experiment.precision);
+    REQUIRE(d.experiment.predictor == l.experiment.predictor);
+    REQUIRE(d.experiment.implementation == l.experiment.implementation);
+    REQUIRE(d.experiment.robot_path == l.experiment.robot_path);
+    REQUIRE(d.experiment.trajectory_path == l.experiment.trajectory_path);
+    REQUIRE(d.experiment.hardware.size() == l.experiment.hardware.size());
+    for (const auto& [part, file] : d.experiment.hardware) REQUIRE(l.experiment.hardware.at(part).json == file.json);
+}
+
 }  // namespace
 
 TEST_CASE("the hand-made ladder runs the generated prediction placement, its C004s joining the pairs the auto assignment joins",
@@ -88,7 +102,7 @@ TEST_CASE("the hand-made ladder runs the generated prediction placement, its C00
 TEST_CASE("the generated prediction mapping with auto crossbars is no slower than the hand-made ladder, free running",
           "[explore][ladder]") {
     const Shipped d = default_job(), l = ladder();
-    REQUIRE(d.experiment.samples == l.experiment.samples);
+    require_same_job(d, l);
     const VariantRun generated = d.run(d.experiment.variants[1]);
     const VariantRun hand = l.run(l.experiment.variants[0]);
     REQUIRE(generated.buffering == Buffering::single);
@@ -100,7 +114,7 @@ TEST_CASE("the search's best is no slower than the hand-made ladder double-buffe
     // The issue's command: tsim explore configs/experiments/fast9_puma560.json --variant prediction
     // --feeding free_running --budget 200 --jobs 2 --seed 1.
     const Shipped d = default_job(), l = ladder();
-    REQUIRE(d.experiment.samples == l.experiment.samples);
+    require_same_job(d, l);
     const SearchResult r = search({d.experiment, d.experiment.variants[1], d.robot, d.hardware, d.experiment.samples,
                                    Feeding::free_running, 2},
                                   {Objective::period, 200, 1});
