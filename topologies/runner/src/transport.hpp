@@ -163,16 +163,23 @@ public:
         }
     }
 
-    sim::Process send(Logical& c, Packet<S> p, std::size_t t) {
+    // A task's send and receive of one message, its sample t's. Made once per message (with
+    // transmit, about 3 frames a message: the runner's only coroutines per message), so their
+    // frames come from the kernel's pool rather than the heap (sim/kernel/frame_pool.hpp).
+    sim::Process send(Logical& c, Packet<S> p, std::size_t t) { return send_message(kernel_.frames(), c, std::move(p), t); }
+    sim::Process receive(Logical& c, Packet<S>& into, std::size_t t) { return receive_message(kernel_.frames(), c, into, t); }
+
+private:
+    sim::Process send_message(sim::FramePool&, Logical& c, Packet<S> p, std::size_t t) {
         p.channel = c.id;
         if (c.outbox) {
             co_await c.outbox->out(std::move(p));  // double buffering: the outbox transmits it
         } else {
-            co_await transmit(c, std::move(p), t);
+            co_await transmit(kernel_.frames(), c, std::move(p), t);
         }
     }
 
-    sim::Process receive(Logical& c, Packet<S>& into, std::size_t t) {
+    sim::Process receive_message(sim::FramePool&, Logical& c, Packet<S>& into, std::size_t t) {
         measurement_.receive_started(c.id, t);
         if (c.queued) {
             co_await c.request->out(Packet<S>{});
@@ -187,7 +194,6 @@ public:
         measurement_.received(c.id, t);
     }
 
-private:
     sim::NetworkSpec::Port port(std::size_t node, int link) const {
         return node == setup_.variant.platform.host_node() && setup_.variant.platform.has_host
                    ? sim::NetworkSpec::Port::host()
@@ -309,11 +315,11 @@ private:
     sim::Process outbox(Logical& c) {
         for (std::size_t k = 0; k < c.count; ++k) {
             Packet<S> p = co_await c.outbox->in();
-            co_await transmit(c, std::move(p), k);
+            co_await transmit(kernel_.frames(), c, std::move(p), k);
         }
     }
 
-    sim::Task<> transmit(Logical& c, Packet<S> p, std::size_t t) {
+    sim::Task<> transmit(sim::FramePool&, Logical& c, Packet<S> p, std::size_t t) {
         measurement_.send_started(c.id, t);
         switch (c.mode) {
             case Logical::Mode::local: co_await c.local->out(std::move(p)); break;

@@ -11,6 +11,7 @@
 
 #include "tsim/kernel/action.hpp"
 #include "tsim/kernel/event_queue.hpp"
+#include "tsim/kernel/frame_pool.hpp"
 #include "tsim/kernel/process.hpp"
 #include "tsim/kernel/processor.hpp"
 #include "tsim/kernel/time.hpp"
@@ -45,6 +46,10 @@ public:
     ~Kernel();
 
     Picoseconds now() const noexcept { return now_; }
+
+    // Where the coroutines made once per message take their frames (frame_pool.hpp): the kernel's,
+    // so that it outlives every frame the kernel destroys.
+    FramePool& frames() noexcept { return frames_; }
 
     // Runs `action` at time `at` (never in the past).
     void schedule(Picoseconds at, Action action) {
@@ -104,6 +109,9 @@ public:
     void record_wait_end(const ProcessState& s);
 
 private:
+    // First: destroyed last, after the frames the destructor destroys.
+    FramePool frames_;
+
     void schedule_later(Picoseconds at, Action action);
     // A ring buffer of the actions due at the current time (no heap work for same-time events,
     // which are most of them: every channel hand-over schedules one).

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "tsim/kernel/action.hpp"
+#include "tsim/kernel/frame_pool.hpp"
 #include "tsim/kernel/time.hpp"
 
 namespace tsim::sim {
@@ -96,7 +97,8 @@ public:
         void await_resume() const noexcept {}
     };
 
-    struct promise_type : ProcessState {
+    // Its frame comes from a FramePool when the coroutine's first parameter is one (frame_pool.hpp).
+    struct promise_type : ProcessState, PooledFrames {
         Process get_return_object() noexcept { return Process{Handle::from_promise(*this)}; }
         std::suspend_always initial_suspend() const noexcept { return {}; }
         FinalAwaiter final_suspend() const noexcept { return {}; }

@@ -23,7 +23,8 @@ class Task;
 
 namespace detail {
 
-struct TaskPromiseBase {
+// Its frame comes from a FramePool when the coroutine's first parameter is one (frame_pool.hpp).
+struct TaskPromiseBase : PooledFrames {
     ProcessState* process = nullptr;  // the process this task runs in (set when awaited)
     std::coroutine_handle<> continuation;
     std::exception_ptr exception;
