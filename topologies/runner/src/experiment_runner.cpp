@@ -136,6 +136,7 @@ private:
         for (std::size_t t = 0; t < samples_; ++t) {
             Packet<S> joint_packet, previous_packet;
             std::vector<sim::Process> inputs;
+            inputs.reserve(2);  // one allocation per PAR
             inputs.push_back(receive(from_host, joint_packet, t));
             const auto previous_sample = from_previous ? transport_->receives(*from_previous, t) : std::nullopt;
             if (previous_sample) inputs.push_back(receive(*from_previous, previous_packet, *previous_sample));
@@ -150,6 +151,7 @@ private:
             co_await compute(cpu, self, t, work);
             const dyn::ForwardOutputs<S> out = dyn::forward_task(model_.links[i], joint, previous);
             std::vector<sim::Process> outputs;
+            outputs.reserve(3);  // one allocation per PAR
             if (to_next && transport_->sends(*to_next, t)) outputs.push_back(send(*to_next, to_packet<dyn::ForwardToForward<S>, S>(out.to_next), t));
             if (transport_->sends(to_backward, t)) outputs.push_back(send(to_backward, to_packet<dyn::ForwardToBackward<S>, S>(out.to_backward), t));
             if (to_previous_backward)
@@ -176,6 +178,7 @@ private:
         for (std::size_t t = 0; t < samples_; ++t) {
             Packet<S> own_packet, next_packet, frame_packet;
             std::vector<sim::Process> inputs;
+            inputs.reserve(3);  // one allocation per PAR
             const auto own_sample = transport_->receives(own, t);
             if (own_sample) inputs.push_back(receive(own, own_packet, *own_sample));
             const auto next_sample = from_next ? transport_->receives(*from_next, t) : std::nullopt;
@@ -198,6 +201,7 @@ private:
             co_await compute(cpu, self, t, work);
             const dyn::BackwardOutputs<S> out = dyn::backward_task(model_.links[i], model_.gravity, own_input, next_input, frame);
             std::vector<sim::Process> outputs;
+            outputs.reserve(2);  // one allocation per PAR
             if (to_previous && transport_->sends(*to_previous, t))
                 outputs.push_back(send(*to_previous, to_packet<dyn::BackwardToBackward<S>, S>(out.to_previous), t));
             outputs.push_back(send(to_host, to_packet<dyn::BackwardToHost<S>, S>(out.to_host), t));
@@ -211,9 +215,15 @@ private:
     Logical& host_from(std::size_t i) {
         return channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0});
     }
-    Packet<S> joint_packet(std::size_t i, std::size_t t) const {
+    Packet<S> joint_packet(std::size_t i, std::size_t t) const { return joint_packets(t)[i]; }
+    // Every joint's packet of sample t from one evaluation of the trajectory (the host sends them
+    // all: evaluating it per joint was 1.5% of a sweep's run, tools/README.md "Sweep speed").
+    std::vector<Packet<S>> joint_packets(std::size_t t) const {
         const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
-        return to_packet<dyn::HostToForward<S>, S>(dyn::host_messages<S>(state.q, state.qd, state.qdd)[i]);
+        std::vector<Packet<S>> out;
+        out.reserve(joints_);
+        for (const auto& m : dyn::host_messages<S>(state.q, state.qd, state.qdd)) out.push_back(to_packet<dyn::HostToForward<S>, S>(m));
+        return out;
     }
     void started(std::size_t t) { measurement_->sample_started(t); }
     void taken(std::size_t i, std::size_t t, const Packet<S>& p) {
@@ -231,7 +241,9 @@ private:
         for (std::size_t t = 0; t < samples_; ++t) {
             started(t);
             std::vector<sim::Process> outputs;
-            for (std::size_t i = 0; i < joints_; ++i) outputs.push_back(send(host_to(i), joint_packet(i, t), t));
+            outputs.reserve(joints_);  // one allocation per PAR
+            const std::vector<Packet<S>> packets = joint_packets(t);
+            for (std::size_t i = 0; i < joints_; ++i) outputs.push_back(send(host_to(i), packets[i], t));
             co_await sim::par(std::move(outputs));
         }
     }
@@ -255,6 +267,7 @@ private:
         std::vector<Packet<S>> packets(joints_);
         for (std::size_t t = 0; t < samples_; ++t) {
             std::vector<sim::Process> inputs;
+            inputs.reserve(joints_);  // one allocation per PAR
             for (std::size_t i = 0; i < joints_; ++i) inputs.push_back(receive(host_from(i), packets[i], t));
             co_await sim::par(std::move(inputs));
             for (std::size_t i = 0; i < joints_; ++i) taken(i, t, packets[i]);
