@@ -1,5 +1,5 @@
 tsim_add_test(test_sim
-  SOURCES kernel_test.cpp event_queue_test.cpp channel_test.cpp channel_array_test.cpp transputer_test.cpp trace_test.cpp
+  SOURCES kernel_test.cpp event_queue_test.cpp frame_pool_test.cpp channel_test.cpp channel_array_test.cpp transputer_test.cpp trace_test.cpp
           commstime_test.cpp
   LIBS tsim_programs tsim_formats nlohmann_json::nlohmann_json)
 
