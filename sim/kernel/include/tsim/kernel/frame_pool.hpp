@@ -1,9 +1,10 @@
 #pragma once
 // Recycled coroutine frames. A coroutine made once per message (the runner's send, receive and
-// transmit: tens of thousands in a run of 100 samples) would otherwise take its frame from the heap
-// and give it back a few events later; `perf record` of a 20-run slice of the 1000-run sweep put
-// malloc and free at about 6% of the CPU time, half of it these frames (tools/README.md, "Sweep
-// speed", 2026-12-21). A FramePool keeps the freed frames by size class and hands them out again.
+// transmit: about ten thousand in a run of the 1000-run sweep) would otherwise take its frame from
+// the heap and give it back a few events later. `perf record` of a 20-run slice of that sweep put
+// malloc and free at 6.9% of the CPU time, of which these frames were about half; taking them from
+// a pool left 3.5%, and the slice took about 5% less CPU (tools/README.md, "Sweep speed",
+// 2026-12-21). A FramePool keeps the freed frames by size class and hands them out again.
 //
 // The pool belongs to whoever runs the coroutines (sim::Kernel::frames()): one per kernel, so the
 // simulations a sweep runs on several threads never share one, and no global or thread_local state
