@@ -7,6 +7,7 @@ add_library(tsim_runner
   src/run_report.cpp
   src/period_bound.cpp
   src/sequential_baseline.cpp
+  src/spawn_order.cpp
   src/task_code.cpp
   src/task_programs.cpp
   src/task_timing.cpp

@@ -12,6 +12,8 @@
 #include "cpu_role.hpp"
 #include "measurement.hpp"
 #include "packet.hpp"
+#include "sample_packets.hpp"
+#include "spawn_order.hpp"
 #include "task_programs.hpp"
 #include "transport.hpp"
 #include "tsim/dynamics/backward_task.hpp"
@@ -60,6 +62,7 @@ public:
           model_(dyn::make_robot_model<S>(robot)),
           code_(link_code(robot, e)),
           trajectory_(open_trajectory(e.trajectory_path, robot.joints())),
+          host_packets_(robot.joints(), [this](std::size_t t) { return joint_packets(t); }),
           graph_(link_graph(v.platform)),
           placement_(place_tasks(v.mapping, joints_, v.platform, graph_)),
           recording_(window) {
@@ -215,9 +218,8 @@ private:
     Logical& host_from(std::size_t i) {
         return channel(MessageKind::backward_to_host, TaskId{TaskKind::backward, i + 1}, TaskId{TaskKind::host_output, 0});
     }
-    Packet<S> joint_packet(std::size_t i, std::size_t t) const { return joint_packets(t)[i]; }
-    // Every joint's packet of sample t from one evaluation of the trajectory (the host sends them
-    // all: evaluating it per joint was 1.5% of a sweep's run, tools/README.md "Sweep speed").
+    // Every joint's packet of sample t from one evaluation of the trajectory (evaluating it per
+    // joint was 1.5% of a sweep's run, tools/README.md "Sweep speed"), taken through host_packets_.
     std::vector<Packet<S>> joint_packets(std::size_t t) const {
         const dyn::JointState state = trajectory_->at(static_cast<double>(t) * experiment_.dt_s);
         std::vector<Packet<S>> out;
@@ -242,7 +244,7 @@ private:
             started(t);
             std::vector<sim::Process> outputs;
             outputs.reserve(joints_);  // one allocation per PAR
-            const std::vector<Packet<S>> packets = joint_packets(t);
+            const std::vector<Packet<S>> packets = host_packets_.take_all(t);
             for (std::size_t i = 0; i < joints_; ++i) outputs.push_back(send(host_to(i), packets[i], t));
             co_await sim::par(std::move(outputs));
         }
@@ -253,7 +255,7 @@ private:
     sim::Process host_joint_input(std::size_t i) {
         for (std::size_t t = 0; t < samples_; ++t) {
             started(t);
-            co_await sim::par(send(host_to(i), joint_packet(i, t), t));
+            co_await sim::par(send(host_to(i), host_packets_.take(i, t), t));
         }
     }
 
@@ -290,7 +292,7 @@ private:
         for (std::size_t t = 0; t < samples_; ++t) {
             started(t);
             measurement_->send_started(to_forward.id, t);
-            Packet<S> p = joint_packet(i, t);
+            Packet<S> p = host_packets_.take(i, t);
             p.channel = to_forward.id;
             co_await to_forward.local->out(std::move(p));
         }
@@ -320,34 +322,11 @@ private:
         return placement_.priority_of_task[t] == TaskPriority::high ? sim::Priority::high : sim::Priority::low;
     }
 
-    // The F and B tasks (indices) in spawn order. A spawned process joins the back of its priority's
-    // ready queue (sim/t805 transputer.hpp), as occam PAR components in textual order do. On each
-    // transputer: the order of the mapping's entries (generated: F1..FN, B1..BN). The i-th spawn
-    // stays on the transputer of the i-th of F1..FN, B1..BN, so entries in that order on every
-    // transputer spawn exactly as a generated mapping (the kernel's event order unchanged).
-    std::vector<std::size_t> spawn_order() const {
-        std::vector<std::size_t> order(2 * joints_);
-        for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-        if (variant_.mapping.generate) return order;
-        std::map<std::size_t, std::vector<std::size_t>> listed;  // node -> its tasks, the entries' order
-        for (const auto& e : variant_.mapping.entries)
-            if (e.task.kind == TaskKind::forward || e.task.kind == TaskKind::backward) {
-                const std::size_t t = task_index(e.task, joints_);
-                listed[placement_.node_of_task[t]].push_back(t);
-            }
-        std::map<std::size_t, std::size_t> taken;
-        for (auto& t : order) {
-            const std::size_t node = placement_.node_of_task[t];
-            t = listed[node].at(taken[node]++);
-        }
-        return order;
-    }
-
     void spawn_all() {
         // Routing processes first and at high priority: they only move messages and block at once.
         number_task_accounts();
         transport_->spawn_routing();
-        for (const std::size_t t : spawn_order()) {
+        for (const std::size_t t : spawn_order(variant_.mapping, placement_, joints_)) {
             const TaskId task = task_at(t, joints_);
             const std::size_t i = task.joint - 1;
             transport_->place(placement_.node_of_task[t], task.kind == TaskKind::forward ? forward_process(i) : backward_process(i),
@@ -373,6 +352,7 @@ private:
     dyn::RobotModel<S> model_;
     std::vector<LinkCode> code_;
     std::unique_ptr<dyn::Trajectory> trajectory_;
+    SamplePackets<Packet<S>> host_packets_;  // the trajectory's samples as the host's messages
     LinkGraph graph_;
     Placement placement_;
     sim::Recorder recording_;
