@@ -32,6 +32,7 @@ TEST_CASE("a freed frame is handed out again for a frame of its size class only"
 }
 
 namespace {
+TSIM_POOLED_COROUTINES_BEGIN
 Process pooled_child(FramePool&, int& runs) {
     ++runs;
     co_return;
@@ -41,6 +42,7 @@ Process heap_child(int& runs) {
     co_return;
 }
 Task<int> pooled_task(FramePool&, int v) { co_return v + 1; }
+TSIM_POOLED_COROUTINES_END
 
 // The pool is the third parameter: the parent itself takes its frame from the heap.
 Process parent(Kernel& k, int& runs, FramePool& pool, std::vector<std::size_t>& free_after) {

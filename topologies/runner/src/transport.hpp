@@ -170,6 +170,7 @@ public:
     sim::Process receive(Logical& c, Packet<S>& into, std::size_t t) { return receive_message(kernel_.frames(), c, into, t); }
 
 private:
+    TSIM_POOLED_COROUTINES_BEGIN
     sim::Process send_message(sim::FramePool&, Logical& c, Packet<S> p, std::size_t t) {
         p.channel = c.id;
         if (c.outbox) {
@@ -193,6 +194,7 @@ private:
         }
         measurement_.received(c.id, t);
     }
+    TSIM_POOLED_COROUTINES_END
 
     sim::NetworkSpec::Port port(std::size_t node, int link) const {
         return node == setup_.variant.platform.host_node() && setup_.variant.platform.has_host
@@ -319,6 +321,7 @@ private:
         }
     }
 
+    TSIM_POOLED_COROUTINES_BEGIN
     sim::Task<> transmit(sim::FramePool&, Logical& c, Packet<S> p, std::size_t t) {
         measurement_.send_started(c.id, t);
         switch (c.mode) {
@@ -331,6 +334,7 @@ private:
                 break;
         }
     }
+    TSIM_POOLED_COROUTINES_END
 
     sim::Process multiplexer(Direction& d) {
         for (std::size_t k = 0; k < d.count; ++k) {

@@ -89,6 +89,15 @@ private:
     std::array<Free*, classes> free_{};
 };
 
+// GCC (12 at least) warns -Wmismatched-new-delete on a coroutine whose frame comes from a placement
+// operator new when nothing is inlined (-O0; not at -O3): a false positive, since a coroutine frame
+// is always freed by the usual operator delete ([dcl.fct.def.coroutine]; GCC PR middle-end/109224,
+// met by asio's co_composed too). Pooled coroutines are defined between these two, so that a GCC
+// build at -O0 with -Werror still compiles; clang knows the option and has nothing to silence.
+#define TSIM_POOLED_COROUTINES_BEGIN \
+    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wmismatched-new-delete\"")
+#define TSIM_POOLED_COROUTINES_END _Pragma("GCC diagnostic pop")
+
 // The allocation functions of a coroutine promise (Process, Task) that takes its frame from a
 // FramePool given as the first or the second parameter (a member function's object comes first). The
 // compiler tries the overloads with the coroutine's parameters first and, if none is viable, the one
