@@ -24,7 +24,9 @@
 
 #include "command.hpp"
 #include "output_file.hpp"
+#include "explore_inputs.hpp"
 #include "progress_bar.hpp"
+#include "tsim/explore/climb.hpp"
 #include "tsim/explore/candidate_files.hpp"
 #include "tsim/explore/records.hpp"
 #include "tsim/explore/search.hpp"
@@ -54,6 +56,7 @@ struct ExploreOptions {
     std::string format = "table";
     std::string shard = "1/1";
     std::vector<std::string> settings;  // --set KEY=VALUE, as tsim run's
+    std::size_t climb = 0;              // --climb RUNS: 0, no climb
 };
 
 std::string us(sim::Picoseconds p) { return fmt::format("{:.2f}", static_cast<double>(p.count()) / 1e6); }
@@ -156,7 +159,44 @@ struct Report {
     const SearchLimits& limits;
     const SearchResult& result;
     std::string written;  // the best's experiment file, or "" without --out
+    std::optional<ClimbResult> climbed;
+    std::string climb_written;  // the climbed placement's experiment file, if written
 };
+
+// "F1 a.T4, F2 a.T5, ...": where each task of a placement runs, in its mapping's order.
+std::string placement_words(const VariantSpec& v) {
+    std::string out;
+    for (const auto& e : v.mapping.entries) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", task_name(e.task), e.processor);
+    return out;
+}
+
+// Whether the climb reached a placement better than the search's best.
+bool climb_improved(const Report& rep) {
+    const Objective objective = parse_objective(rep.options.objective);
+    return objective_of(rep.climbed->run, objective) < objective_of(*rep.result.evaluated[rep.result.front.back()].run, objective);
+}
+
+Json climb_json(const Report& rep) {
+    const ClimbResult& c = *rep.climbed;
+    Json placement = Json::object();
+    for (const auto& e : c.variant.mapping.entries) placement[task_name(e.task)] = e.processor;
+    return {{"runs", rep.options.climb}, {"evaluated", c.evaluated}, {"climbs", c.climbs}, {"steps", c.steps},
+            {"better", climb_improved(rep)}, {"processors", c.run.processors},
+            {"period_s", c.run.period.seconds()}, {"latency_s", c.run.latency.seconds()},
+            {"c004_connections", c.run.c004_connections}, {"placement", placement},
+            {"experiment", rep.climb_written.empty() ? Json(nullptr) : Json(rep.climb_written)}};
+}
+
+std::string climb_line(const Report& rep) {
+    const ClimbResult& c = *rep.climbed;
+    const auto plural = [](std::size_t n) { return n == 1 ? "" : "s"; };
+    const std::string done = fmt::format("climb: {} placements simulated in {} climb{} from the best candidates", c.evaluated,
+                                         c.climbs, plural(c.climbs));
+    if (!climb_improved(rep)) return done + ", none better than the best\n";
+    return fmt::format("{}; the best reached ({} move{} from its start): period {}, latency {} on {} processors: {}{}\n", done,
+                       c.steps, plural(c.steps), us(c.run.period), us(c.run.latency), c.run.processors, placement_words(c.variant),
+                       rep.climb_written.empty() ? "" : fmt::format(" (written: {})", rep.climb_written));
+}
 
 std::string report_json(const Report& rep) {
     const SearchResult& r = rep.result;
@@ -169,6 +209,7 @@ std::string report_json(const Report& rep) {
                 {"why", method_sentence(r, rep.limits)}, {"space", r.space}, {"budget", rep.limits.budget},
                 {"seed", rep.limits.seed}, {"best", best}, {"front", Json::array()},
                 {"evaluated", r.evaluated.size()}, {"bound_s", r.bound.seconds()}, {"candidates", Json::array()}};
+    if (rep.climbed) out["climb"] = climb_json(rep);
     for (const std::size_t k : r.front) out["front"].push_back(point_json(platform, r.evaluated[k]));
     for (const auto& x : r.evaluated) {
         Json c = x.run ? point_json(platform, x)
@@ -214,22 +255,8 @@ std::string report_table(const Report& rep) {
                        first_name(best.candidate), us(best.run->period), us(best.run->latency),
                        us(r.bound), static_cast<double>(best.run->period.count()) / static_cast<double>(r.bound.count()));
     if (!rep.written.empty()) out += fmt::format("written: {} (tsim run {})\n", rep.written, rep.written);
+    if (rep.climbed) out += climb_line(rep);
     return out;
-}
-
-// What the search's results depend on, as text for the records' fingerprint: the experiment
-// document after --set, and what the files it names hold (the platform with its boards inlined,
-// every hardware file with its overrides, the robot and the trajectory), so that records made
-// before one of them was edited are refused rather than resumed.
-std::string search_inputs(const nlohmann::json& document, const Experiment& e, const VariantSpec& v) {
-    const auto text_of = [](const std::string& path) {
-        if (const auto built_in = built_in_text(path)) return std::string(*built_in);
-        std::ifstream in(path, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
-    std::string out = document.dump() + "\n" + platform_document(v.platform).dump() + "\n";
-    for (const auto& [part, file] : e.hardware) out += part + " " + file.json.dump() + "\n";
-    return out + text_of(e.robot_path) + "\n" + text_of(e.trajectory_path);
 }
 
 // --out DIR made now: the records of the candidates go there as they are simulated.
@@ -239,15 +266,6 @@ void make_out_dir(const std::string& dir) {
     if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
 }
 
-nlohmann::json edited_document(const ExploreOptions& o, const std::string& file) {
-    nlohmann::json document = load_json_file(file);
-    for (const auto& s : o.settings) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos) throw InputError("--set", s, "expected KEY=VALUE");
-        apply_setting(document, std::string_view(s).substr(0, eq), std::string_view(s).substr(eq + 1));
-    }
-    return document;
-}
 
 // A shard that stopped for want of the other shards' results: what it did, on one line.
 int report_stopped_shard(const ExploreOptions& o, const CandidateRecords& records, std::size_t simulated) {
@@ -272,7 +290,7 @@ int explore(const ExploreOptions& o) {
     if (!shard.whole() && o.out.empty()) throw InputError("--shard", o.shard, "needs --out DIR, where the shards keep their results");
     if (!o.out.empty()) check_out_dir(o.out);
     const std::string file = locate("", o.experiment);
-    const auto document = edited_document(o, file);
+    const auto document = edited_document(o.settings, file);
     const Experiment e = read_experiment(document, file);
     const VariantSpec& v = chosen_variant(e, o.variant);
     const dynamics::Robot robot = load_robot(e.robot_path);
@@ -299,11 +317,20 @@ int explore(const ExploreOptions& o) {
     if (!result.complete) return report_stopped_shard(o, *records, simulated);
     if (result.front.empty())
         throw SimulatedDeadlock(fmt::format("{}: every candidate of the {} variant that was simulated deadlocked", file, o.variant));
-    Report rep{e, v, o, limits, result, ""};
+    Report rep{e, v, o, limits, result, "", std::nullopt, ""};
     if (!o.out.empty()) {
         const Candidate& best = result.evaluated[result.front.back()].candidate;
         write_candidate(o.out, candidate_files(document, e, candidate_variant(v, best, robot.joints()), samples, o.out));
         rep.written = (fs::path(o.out) / candidate_experiment_file).string();
+    }
+    if (o.climb > 0) {
+        rep.climbed = climb({e, v, robot, hardware, samples, feeding, o.jobs}, result.evaluated, objective, o.climb);
+        if (!o.out.empty() && climb_improved(rep)) {
+            const std::string dir = (fs::path(o.out) / "climb").string();
+            make_out_dir(dir);
+            write_candidate(dir, candidate_files(document, e, rep.climbed->variant, samples, dir));
+            rep.climb_written = (fs::path(dir) / candidate_experiment_file).string();
+        }
     }
     const std::string text = o.format == "json" ? report_json(rep) : report_table(rep);
     std::fputs(text.c_str(), stdout);
@@ -332,7 +359,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
         "with exactly the period found, and keeps every candidate simulated in DIR/explore-records*.jsonl as it goes:\n"
         "rerun with the same options, it resumes from them (same output, nothing simulated twice); --shard k/n\n"
         "splits the candidates between runs sharing DIR; --set KEY=VALUE edits the experiment (another platform).\n"
-        "Not searched yet: placements other than the folded, split and wrapped ones, other crossbar settings than\n"
+        "--climb RUNS then climbs from the best candidates over placements the space does not hold (every swap of\n"
+        "two tasks' processors, every move of a task to an unused one). Not searched: crossbar settings other than\n"
         "the greedy's (topologies/explore/README.md, \"The design space\").\n"
         "Example: tsim explore configs/experiments/fast9_puma560.json --variant prediction --feeding free_running\n"
         "         --budget 200 --jobs 2 --seed 1 --out best");
@@ -347,6 +375,10 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--jobs", o->jobs, "threads; the output is the same whatever the number")->check(CLI::Range(1, 256));
     cmd->add_option("--out", o->out, "write the best as platform, mapping and experiment files in this folder (made if missing),\n"
                                      "and keep every candidate simulated in its records there (a rerun resumes from them)");
+    cmd->add_option("--climb", o->climb, "after the search, climb from its best for at most this many more runs: each round\n"
+                                         "simulates every swap of two tasks' processors and every move of a task to an unused one,\n"
+                                         "and takes the best if better (placements outside the space; default 0, no climb); with\n"
+                                         "--out its result goes to DIR/climb/ (topologies/explore/README.md, \"The climb\")");
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), as tsim run's,\n"
                                           "e.g. variants.1.platform=fast9x3 (the prediction entry of the default job on three boards)");

@@ -192,39 +192,43 @@ VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidat
     if (candidate.order == SharedOrder::backward_first)
         std::stable_partition(m.entries.begin(), m.entries.end(), [](const MappingEntry& e) { return e.task.kind == TaskKind::backward; });
     v.mapping = m;
-    if (platform.crossbars_auto) {
-        const Placement placed = place_tasks(m, joints, platform, graph);
-        auto& connections = v.platform.connections;
-        const auto host = std::find_if(connections.begin(), connections.end(),
-                                       [](const Connection& c) { return c.kind == ConnectionKind::host; });
-        const auto at = static_cast<std::ptrdiff_t>(host - connections.begin());
-        auto made = assign_crossbars(platform, placed.node_of_task, joints);
-        connections.insert(connections.begin() + at, std::make_move_iterator(made.begin()), std::make_move_iterator(made.end()));
-        v.platform.crossbars_auto = false;
-    }
+    return with_crossbars(std::move(v), joints);
+}
+
+VariantSpec with_crossbars(VariantSpec v, std::size_t joints) {
+    if (!v.platform.crossbars_auto) return v;
+    const Platform platform = v.platform;
+    const Placement placed = place_tasks(v.mapping, joints, platform, link_graph(platform));
+    auto& connections = v.platform.connections;
+    const auto host = std::find_if(connections.begin(), connections.end(),
+                                   [](const Connection& c) { return c.kind == ConnectionKind::host; });
+    const auto at = static_cast<std::ptrdiff_t>(host - connections.begin());
+    auto made = assign_crossbars(platform, placed.node_of_task, joints);
+    connections.insert(connections.begin() + at, std::make_move_iterator(made.begin()), std::make_move_iterator(made.end()));
+    v.platform.crossbars_auto = false;
     return v;
 }
 
-std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Candidate>& space) {
-    const VariantSpec& base = s.base;
-    const std::size_t joints = s.robot.joints();
-    std::vector<std::optional<Evaluated>> results(space.size());
+std::vector<std::optional<VariantRun>> evaluate_variants(const EvaluationSetting& s, std::size_t count,
+                                                        const std::function<VariantSpec(std::size_t)>& variant_at) {
+    std::vector<std::optional<VariantRun>> results(count);
     std::atomic<std::size_t> next{0};
-    // One slot per candidate, so that of several failures the first candidate's is rethrown,
+    // One slot per variant, so that of several failures the first variant's is rethrown,
     // whatever thread met it first (the message and exit code do not depend on --jobs).
-    std::vector<std::exception_ptr> failures(space.size());
+    std::vector<std::exception_ptr> failures(count);
     std::mutex mutex;  // guards the done_one calls
+    const bool auto_crossbars = s.base.platform.crossbars_auto;
     const auto worker = [&] {
-        for (std::size_t k = next++; k < space.size(); k = next++) {
+        for (std::size_t k = next++; k < count; k = next++) {
             try {
-                const VariantSpec v = candidate_variant(base, space[k], joints);
+                const VariantSpec v = variant_at(k);
                 try {
                     VariantRun r = run_variant(s.experiment, v, s.robot, s.hardware, s.samples, s.feeding);
-                    // Made here for the candidate (run_variant lists only those it makes itself).
-                    if (base.platform.crossbars_auto) r.c004_connections = crossbar_connection_names(v.platform);
-                    results[k] = Evaluated{space[k], std::move(r)};
+                    // Made here for the variant (run_variant lists only those it makes itself).
+                    if (auto_crossbars) r.c004_connections = crossbar_connection_names(v.platform);
+                    results[k] = std::move(r);
                 } catch (const SimulatedDeadlock&) {
-                    results[k] = Evaluated{space[k], std::nullopt};
+                    results[k] = std::nullopt;
                 }
                 if (s.done_one) {
                     const std::lock_guard lock(mutex);
@@ -241,8 +245,14 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Ca
     for (auto& t : threads) t.join();
     for (const auto& failure : failures)
         if (failure) std::rethrow_exception(failure);
+    return results;
+}
+
+std::vector<Evaluated> evaluate(const EvaluationSetting& s, const std::vector<Candidate>& space) {
+    const std::size_t joints = s.robot.joints();
+    auto runs = evaluate_variants(s, space.size(), [&](std::size_t k) { return candidate_variant(s.base, space[k], joints); });
     std::vector<Evaluated> out;
-    for (auto& r : results) out.push_back(std::move(*r));
+    for (std::size_t k = 0; k < space.size(); ++k) out.push_back(Evaluated{space[k], std::move(runs[k])});
     return out;
 }
 

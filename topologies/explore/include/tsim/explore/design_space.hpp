@@ -90,6 +90,9 @@ std::string space_dimensions(const std::vector<Candidate>& space);
 // them (after the cables, before the host's connection), so that the candidate written as files
 // (candidate_files.hpp) routes exactly as it ran.
 VariantSpec candidate_variant(const VariantSpec& base, const Candidate& candidate, std::size_t joints);
+// `v` with the C004 connections made for its mapping written into its platform, where a platform
+// file listing them would put them, if its C004s are "auto"; otherwise `v` as it is.
+VariantSpec with_crossbars(VariantSpec v, std::size_t joints);
 // The processor at position `start` of `platform`'s pipeline order (where the candidate's first slot is).
 std::string start_processor(const Platform& platform, std::size_t start);
 // The candidate's first processor and the boards it is on (its platform's, truncated to k).
@@ -116,6 +119,10 @@ struct EvaluationSetting {
     std::function<void()> done_one = {};
 };
 
+// The variants variant_at(0 .. count - 1) simulated as evaluate's candidates are; none where one
+// deadlocked. Results in index order, the same whatever `jobs`; bad input is rethrown.
+std::vector<std::optional<VariantRun>> evaluate_variants(const EvaluationSetting& setting, std::size_t count,
+                                                        const std::function<VariantSpec(std::size_t)>& variant_at);
 // `candidates` simulated for `samples` samples, fed as `feeding`, on `jobs` threads; results in
 // the candidates' order, so the same whatever `jobs`. Bad input (InputError) is rethrown.
 std::vector<Evaluated> evaluate(const EvaluationSetting& setting, const std::vector<Candidate>& candidates);

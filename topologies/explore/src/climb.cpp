@@ -1,0 +1,94 @@
+#include "tsim/explore/climb.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include "tsim/explore/board_subset.hpp"
+
+namespace tsim::topologies {
+
+namespace {
+
+// The neighbours of `entries` on `platform` (climb.hpp): swaps, then moves to unused processors.
+std::vector<std::vector<MappingEntry>> neighbours(const std::vector<MappingEntry>& entries, const Platform& platform) {
+    std::vector<std::vector<MappingEntry>> out;
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        for (std::size_t j = i + 1; j < entries.size(); ++j)
+            if (entries[i].processor != entries[j].processor) {
+                auto n = entries;
+                std::swap(n[i].processor, n[j].processor);
+                out.push_back(std::move(n));
+            }
+    std::set<std::string> used;
+    for (const auto& e : entries) used.insert(e.processor);
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        for (const auto& p : platform.processors)
+            if (!used.contains(p.name)) {
+                auto n = entries;
+                n[i].processor = p.name;
+                out.push_back(std::move(n));
+            }
+    return out;
+}
+
+// One climb from `start` until a local optimum or `runs` neighbours simulated.
+ClimbResult climb_from(const EvaluationSetting& s, const Evaluated& start, Objective objective, std::size_t runs) {
+    const std::size_t joints = s.robot.joints();
+    ClimbResult out{candidate_variant(s.base, start.candidate, joints), *start.run, 0, 0, 1};
+    // The neighbours are placed on the candidate's boards with the base's C004 setting: "auto"
+    // gets the connections made for each neighbour, as the candidates of the space do.
+    VariantSpec unconnected = s.base;
+    unconnected.platform = first_boards(s.base.platform, start.candidate.boards);
+    std::vector<MappingEntry> current = out.variant.mapping.entries;
+    while (out.evaluated < runs) {
+        auto next = neighbours(current, unconnected.platform);
+        if (next.size() > runs - out.evaluated) next.resize(runs - out.evaluated);
+        const auto variant_of = [&](const std::vector<MappingEntry>& entries) {
+            VariantSpec v = unconnected;
+            v.mapping = out.variant.mapping;
+            v.mapping.entries = entries;
+            return with_crossbars(std::move(v), joints);
+        };
+        auto results = evaluate_variants(s, next.size(), [&](std::size_t k) { return variant_of(next[k]); });
+        out.evaluated += next.size();
+        std::optional<std::size_t> best;
+        for (std::size_t k = 0; k < results.size(); ++k)
+            if (results[k] && objective_of(*results[k], objective) < objective_of(best ? *results[*best] : out.run, objective))
+                best = k;
+        if (!best) break;
+        current = next[*best];
+        out.variant = variant_of(current);
+        out.run = std::move(*results[*best]);
+        ++out.steps;
+    }
+    return out;
+}
+
+}  // namespace
+
+ClimbResult climb(const EvaluationSetting& s, const std::vector<Evaluated>& evaluated, Objective objective, std::size_t runs) {
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < evaluated.size(); ++k)
+        if (evaluated[k].run) order.push_back(k);
+    if (order.empty()) throw std::logic_error("tsim explore: a climb with no candidate that ran");
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return objective_of(*evaluated[a].run, objective) < objective_of(*evaluated[b].run, objective);
+    });
+    std::optional<ClimbResult> best;
+    std::size_t spent = 0, climbs = 0;
+    for (const std::size_t k : order) {
+        if (spent >= runs) break;
+        ClimbResult c = climb_from(s, evaluated[k], objective, runs - spent);
+        spent += c.evaluated;
+        ++climbs;
+        if (!best || objective_of(c.run, objective) < objective_of(best->run, objective)) best = std::move(c);
+    }
+    best->evaluated = spent;
+    best->climbs = climbs;
+    return *best;
+}
+
+}  // namespace tsim::topologies
