@@ -4,6 +4,7 @@
 // only the files pass from one to the other).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,4 +54,19 @@ TEST_CASE("the climb from the search's best never ends worse, spends at most its
     // The placement it printed is the mapping it wrote.
     const json mapping = json::parse(tsim::test::read_file(s / "out/climb/mapping.json"));
     for (const auto& task : mapping["tasks"]) CHECK(climb["placement"][task["task"].get<std::string>()] == task["processor"]);
+
+    // Rerun into the same folder without a climb: the earlier climb's files do not stay beside it.
+    two.erase(std::find(two.begin(), two.end(), "--climb"), std::find(two.begin(), two.end(), "--climb") + 2);
+    const json again = json::parse(tsim::test::run_tsim_ok(two, s.dir));
+    CHECK_FALSE(again.contains("climb"));
+    CHECK_FALSE(std::filesystem::exists(s / "out/climb"));
+}
+
+TEST_CASE("a climb of a negative or absurd number of runs is bad input", "[explore][tools]") {
+    const ScratchDir s("explore_climb_bad");
+    for (const std::string runs : {"-1", "1000001"}) {
+        const auto o = tsim::test::run_tsim({"explore", experiment, "--budget", "1", "--climb", runs}, s.dir);
+        CHECK(o.code == 2);
+        CHECK(o.stderr_text.find("--climb") != std::string::npos);
+    }
 }

@@ -18,7 +18,7 @@ add_executable(tsim
   run_report_writers.cpp
   time_option.cpp
   cmd_explore.cpp
-  explore_inputs.cpp
+  explore_files.cpp
   gantt_svg.cpp
   cmd_torques.cpp
   cmd_ops.cpp

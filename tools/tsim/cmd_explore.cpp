@@ -24,7 +24,7 @@
 
 #include "command.hpp"
 #include "output_file.hpp"
-#include "explore_inputs.hpp"
+#include "explore_files.hpp"
 #include "progress_bar.hpp"
 #include "tsim/explore/climb.hpp"
 #include "tsim/explore/candidate_files.hpp"
@@ -109,34 +109,6 @@ Objective parse_objective(const std::string& name) {
 Feeding feeding_option(const std::string& name) {
     if (const auto f = parse_feeding(name)) return *f;
     throw InputError("--feeding", name, "expected host_fed or free_running");
-}
-
-// --out DIR checked before the search (so a bad folder fails at once, not after every run): an
-// existing writable folder, or a path whose parent is one (the folder is made before the search, for the records).
-void check_out_dir(const std::string& dir) {
-    std::error_code ec;
-    const fs::path path(dir);
-    if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw InputError("--out", dir, "exists and is not a folder");
-    const fs::path folder = fs::exists(path, ec) ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
-    if (!fs::exists(folder, ec)) throw InputError("--out", dir, fmt::format("folder {} does not exist", folder.string()));
-    if (!fs::is_directory(folder, ec)) throw InputError("--out", dir, fmt::format("{} is not a folder", folder.string()));
-    if (::access(folder.c_str(), W_OK) != 0) throw InputError("--out", dir, fmt::format("folder {} is not writable", folder.string()));
-}
-
-// The three files, each through a temporary file renamed onto it once all are written.
-void write_candidate(const std::string& dir, const CandidateFiles& files) {
-    std::error_code ec;
-    fs::create_directory(dir, ec);
-    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
-    OutputFile platform((fs::path(dir) / candidate_platform_file).string());
-    OutputFile mapping((fs::path(dir) / candidate_mapping_file).string());
-    OutputFile experiment((fs::path(dir) / candidate_experiment_file).string());
-    platform.stream() << files.platform.dump(2) << "\n";
-    mapping.stream() << files.mapping.dump(2) << "\n";
-    experiment.stream() << files.experiment.dump(2) << "\n";
-    platform.commit();
-    mapping.commit();
-    experiment.commit();
 }
 
 Json point_json(const Platform& platform, const Evaluated& x) {
@@ -259,13 +231,6 @@ std::string report_table(const Report& rep) {
     return out;
 }
 
-// --out DIR made now: the records of the candidates go there as they are simulated.
-void make_out_dir(const std::string& dir) {
-    std::error_code ec;
-    fs::create_directory(dir, ec);
-    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
-}
-
 
 // A shard that stopped for want of the other shards' results: what it did, on one line.
 int report_stopped_shard(const ExploreOptions& o, const CandidateRecords& records, std::size_t simulated) {
@@ -323,10 +288,11 @@ int explore(const ExploreOptions& o) {
         write_candidate(o.out, candidate_files(document, e, candidate_variant(v, best, robot.joints()), samples, o.out));
         rep.written = (fs::path(o.out) / candidate_experiment_file).string();
     }
+    if (!o.out.empty()) remove_climb_files(o.out);  // no earlier run's climb beside this one's result
     if (o.climb > 0) {
         rep.climbed = climb({e, v, robot, hardware, samples, feeding, o.jobs}, result.evaluated, objective, o.climb);
         if (!o.out.empty() && climb_improved(rep)) {
-            const std::string dir = (fs::path(o.out) / "climb").string();
+            const std::string dir = (fs::path(o.out) / climb_dir).string();
             make_out_dir(dir);
             write_candidate(dir, candidate_files(document, e, rep.climbed->variant, samples, dir));
             rep.climb_written = (fs::path(dir) / candidate_experiment_file).string();
@@ -378,7 +344,8 @@ void register_explore(CLI::App& app, CommandRunner& runner) {
     cmd->add_option("--climb", o->climb, "after the search, climb from its best for at most this many more runs: each round\n"
                                          "simulates every swap of two tasks' processors and every move of a task to an unused one,\n"
                                          "and takes the best if better (placements outside the space; default 0, no climb); with\n"
-                                         "--out its result goes to DIR/climb/ (topologies/explore/README.md, \"The climb\")");
+                                         "--out its result goes to DIR/climb/ (topologies/explore/README.md, \"The climb\")")
+        ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}));
     cmd->add_option("--format", o->format, "output format")->check(CLI::IsMember({"table", "json"}));
     cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), as tsim run's,\n"
                                           "e.g. variants.1.platform=fast9x3 (the prediction entry of the default job on three boards)");

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "tsim/explore/board_subset.hpp"
+#include "tsim/network/link_graph.hpp"
+#include "tsim/network/placement.hpp"
 
 namespace tsim::topologies {
 
@@ -52,7 +54,22 @@ ClimbResult climb_from(const EvaluationSetting& s, const Evaluated& start, Objec
             v.mapping.entries = entries;
             return with_crossbars(std::move(v), joints);
         };
-        auto results = evaluate_variants(s, next.size(), [&](std::size_t k) { return variant_of(next[k]); });
+        // A neighbour some message of which has no route (the space's candidates always have
+        // one; a swap or a move may not, on a platform of few links) is left out, not an error.
+        std::vector<std::vector<MappingEntry>> routed;
+        std::vector<VariantSpec> variants;
+        for (auto& n : next) {
+            try {
+                VariantSpec v = variant_of(n);
+                place_tasks(v.mapping, joints, v.platform, link_graph(v.platform));
+                variants.push_back(std::move(v));
+                routed.push_back(std::move(n));
+            } catch (const InputError&) {
+                continue;  // not simulated, not counted
+            }
+        }
+        next = std::move(routed);
+        auto results = evaluate_variants(s, variants.size(), [&](std::size_t k) { return variants[k]; });
         out.evaluated += next.size();
         std::optional<std::size_t> best;
         for (std::size_t k = 0; k < results.size(); ++k)
@@ -60,7 +77,7 @@ ClimbResult climb_from(const EvaluationSetting& s, const Evaluated& start, Objec
                 best = k;
         if (!best) break;
         current = next[*best];
-        out.variant = variant_of(current);
+        out.variant = std::move(variants[*best]);
         out.run = std::move(*results[*best]);
         ++out.steps;
     }
@@ -82,6 +99,7 @@ ClimbResult climb(const EvaluationSetting& s, const std::vector<Evaluated>& eval
     for (const std::size_t k : order) {
         if (spent >= runs) break;
         ClimbResult c = climb_from(s, evaluated[k], objective, runs - spent);
+        if (c.evaluated == 0) continue;  // a start with no neighbour that routes
         spent += c.evaluated;
         ++climbs;
         if (!best || objective_of(c.run, objective) < objective_of(best->run, objective)) best = std::move(c);

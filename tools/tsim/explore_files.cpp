@@ -1,0 +1,83 @@
+#include "explore_files.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "output_file.hpp"
+#include "tsim/formats/config_files.hpp"
+#include "tsim/formats/input_error.hpp"
+#include "tsim/formats/json_reader.hpp"
+
+namespace tsim::tools {
+
+namespace fs = std::filesystem;
+using namespace tsim::topologies;
+
+nlohmann::json edited_document(const std::vector<std::string>& settings, const std::string& file) {
+    nlohmann::json document = load_json_file(file);
+    for (const auto& s : settings) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos) throw InputError("--set", s, "expected KEY=VALUE");
+        apply_setting(document, std::string_view(s).substr(0, eq), std::string_view(s).substr(eq + 1));
+    }
+    return document;
+}
+
+std::string search_inputs(const nlohmann::json& document, const Experiment& e, const VariantSpec& v) {
+    const auto text_of = [](const std::string& path) {
+        if (const auto built_in = built_in_text(path)) return std::string(*built_in);
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    std::string out = document.dump() + "\n" + platform_document(v.platform).dump() + "\n";
+    for (const auto& [part, file] : e.hardware) out += part + " " + file.json.dump() + "\n";
+    return out + text_of(e.robot_path) + "\n" + text_of(e.trajectory_path);
+}
+
+void check_out_dir(const std::string& dir) {
+    std::error_code ec;
+    const fs::path path(dir);
+    if (fs::exists(path, ec) && !fs::is_directory(path, ec)) throw InputError("--out", dir, "exists and is not a folder");
+    const fs::path folder = fs::exists(path, ec) ? path : (path.has_parent_path() ? path.parent_path() : fs::path("."));
+    if (!fs::exists(folder, ec)) throw InputError("--out", dir, fmt::format("folder {} does not exist", folder.string()));
+    if (!fs::is_directory(folder, ec)) throw InputError("--out", dir, fmt::format("{} is not a folder", folder.string()));
+    if (::access(folder.c_str(), W_OK) != 0) throw InputError("--out", dir, fmt::format("folder {} is not writable", folder.string()));
+}
+
+void write_candidate(const std::string& dir, const CandidateFiles& files) {
+    std::error_code ec;
+    fs::create_directory(dir, ec);
+    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
+    OutputFile platform((fs::path(dir) / candidate_platform_file).string());
+    OutputFile mapping((fs::path(dir) / candidate_mapping_file).string());
+    OutputFile experiment((fs::path(dir) / candidate_experiment_file).string());
+    platform.stream() << files.platform.dump(2) << "\n";
+    mapping.stream() << files.mapping.dump(2) << "\n";
+    experiment.stream() << files.experiment.dump(2) << "\n";
+    platform.commit();
+    mapping.commit();
+    experiment.commit();
+}
+
+void make_out_dir(const std::string& dir) {
+    std::error_code ec;
+    fs::create_directory(dir, ec);
+    if (ec) throw InputError("--out", dir, "cannot make the folder: " + ec.message());
+}
+
+
+void remove_climb_files(const std::string& out) {
+    const fs::path dir = fs::path(out) / climb_dir;
+    std::error_code ec;
+    for (const char* f : {candidate_platform_file, candidate_mapping_file, candidate_experiment_file}) fs::remove(dir / f, ec);
+    fs::remove(dir, ec);  // fails, and is left, when not empty
+}
+
+}  // namespace tsim::tools
