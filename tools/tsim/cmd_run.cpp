@@ -24,6 +24,7 @@
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/run_report.hpp"
 #include "tsim/runner/sequential_baseline.hpp"
+#include "tsim/runner/steady_state.hpp"
 
 namespace tsim::tools {
 
@@ -127,6 +128,11 @@ int run(const RunOptions& o) {
     if (csv) csv->commit();
     for (auto& f : files) f->commit();
     std::fputs(text.c_str(), stdout);
+    // A period below its bound is not a steady state's (steady_state.hpp): the report keeps it, but
+    // not silently.
+    for (std::size_t k = 0; k < host_fed.size(); ++k)
+        for (const VariantRun* r : {&host_fed[k], &free_running[k]})
+            if (!steady(*r)) std::fprintf(stderr, "tsim run: warning: %s (--samples)\n", not_steady_message(*r).c_str());
     return exit_ok;
 }
 

@@ -17,7 +17,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@
 #include "progress_bar.hpp"
 #include "tsim/sweep/sweep_metrics.hpp"
 #include "tsim/runner/experiment_runner.hpp"
+#include "tsim/runner/steady_state.hpp"
 #include "tsim/sweep/sweep_engine.hpp"
 #include "tsim/sweep/sweep_systems.hpp"
 
@@ -117,20 +120,44 @@ private:
     int fd_ = -1;
 };
 
-// The experiment runner, with a deadlock naming the sweep run it happened in: its index and its
-// parameters' values, as in the table's row. The engine writes the runs before it, so the table
-// keeps them and a resumed sweep starts at this run.
-RunFunction naming_deadlocked_run(const Sweep& sweep, std::shared_ptr<SharedSimulations> shared) {
-    return [&sweep, run = experiment_run_function(std::move(shared))](const SweepRun& r) {
+// A sweep run as a message names it: its index and its parameters' values, as in the table's row.
+std::string run_name(const Sweep& sweep, const SweepRun& r) {
+    std::string parameters;
+    for (std::size_t p = 0; p < sweep.parameters.size(); ++p)
+        parameters += fmt::format("{}{}={}", p ? ", " : "", sweep.parameters[p].column, sweep.parameters[p].cell(r.value_of[p]));
+    return fmt::format("{}: sweep run {} of {} ({})", sweep.file, r.index, sweep.runs, parameters);
+}
+
+// The warnings for the variants whose period is below their bound (tsim/runner/steady_state.hpp):
+// told from the threads the runs run on, printed after the sweep in run-index order, so stderr
+// is the same whatever --jobs.
+class NotSteadyRuns {
+public:
+    explicit NotSteadyRuns(const Sweep& sweep) : sweep_(sweep) {}
+    void add(const SweepRun& r, const VariantRun& v) {
+        std::string line = fmt::format("tsim sweep: warning: {}: {} (\"samples\")", run_name(sweep_, r), not_steady_message(v));
+        const std::lock_guard<std::mutex> lock(mutex_);
+        lines_.emplace(r.index, std::move(line));  // a run's variants in their order
+    }
+    void print() const {
+        for (const auto& [index, line] : lines_) std::fprintf(stderr, "%s\n", line.c_str());
+    }
+
+private:
+    const Sweep& sweep_;
+    std::mutex mutex_;
+    std::multimap<std::size_t, std::string> lines_;
+};
+
+// The experiment runner, with a deadlock naming the sweep run it happened in. The engine writes
+// the runs before it, so the table keeps them and a resumed sweep starts at this run.
+RunFunction naming_deadlocked_run(const Sweep& sweep, std::shared_ptr<SharedSimulations> shared, NotSteadyRuns& not_steady) {
+    auto sink = [&not_steady](const SweepRun& r, const VariantRun& v) { not_steady.add(r, v); };
+    return [&sweep, run = experiment_run_function(std::move(shared), sink)](const SweepRun& r) {
         try {
             return run(r);
         } catch (const SimulatedDeadlock& d) {
-            std::string parameters;
-            for (std::size_t p = 0; p < sweep.parameters.size(); ++p)
-                parameters += fmt::format("{}{}={}", p ? ", " : "", sweep.parameters[p].column,
-                                          sweep.parameters[p].cell(r.value_of[p]));
-            throw SimulatedDeadlock(fmt::format("{}: sweep run {} of {} ({}): {}", sweep.file, r.index, sweep.runs,
-                                                parameters, d.what()));
+            throw SimulatedDeadlock(fmt::format("{}: {}", run_name(sweep, r), d.what()));
         }
     };
 }
@@ -170,7 +197,8 @@ int run_sweep_command(const SweepCommandOptions& o) {
     options.done = done;
     options.progress = [&](std::size_t d, std::size_t total) { progress.update(d, total); };
     const auto shared = o.no_share ? nullptr : std::make_shared<SharedSimulations>(SweepSystems(sweep, shard, done));
-    const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared), options,
+    NotSteadyRuns not_steady(sweep);
+    const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared, not_steady), options,
                                       [&](std::string_view header, std::string_view rows) {
                                           table.append(writer.text_for(header, rows));
                                       });
@@ -178,6 +206,7 @@ int run_sweep_command(const SweepCommandOptions& o) {
     // empty table (the header comes from a run's report).
     if (!table.exists()) table.append("");
     progress.finish();
+    not_steady.print();
     std::printf("%s\n", fmt::format("{}: {} runs written to {}{}{}", sweep.name, ran, o.out,
                                     resumed ? fmt::format(" ({} were there already)", resumed) : "",
                                     shared ? sharing_note(*shared, ran) : "")

@@ -17,6 +17,7 @@ add_library(tsim_runner
   src/sequential_baseline.cpp
   src/spawn_order.cpp
   src/stamps.cpp
+  src/steady_state.cpp
   src/steady_window.cpp
   src/loop_kernel.cpp
   src/loop_kernel_parser.cpp

@@ -15,6 +15,7 @@
 #include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/network/link_graph.hpp"
 #include "tsim/network/placement.hpp"
+#include "tsim/runner/steady_state.hpp"
 
 namespace tsim::explore {
 
@@ -144,7 +145,7 @@ struct Climber {
                 kernel::Picoseconds best_value = objective_of(out.run, objective);
                 for (std::size_t k = 0; k < variants.size(); ++k) {
                     const auto found = memo.find(keys[k]);
-                    if (found == memo.end() || !found->second || !steady(*found->second)) continue;
+                    if (found == memo.end() || !found->second || !runner::steady(*found->second)) continue;
                     if (objective_of(*found->second, objective) < best_value) {
                         best = k;
                         best_value = objective_of(*found->second, objective);
@@ -167,7 +168,7 @@ struct Climber {
 ClimbResult climb(const EvaluationSetting& s, const std::vector<Evaluated>& evaluated, Objective objective, std::size_t runs) {
     std::vector<std::size_t> order;
     for (std::size_t k = 0; k < evaluated.size(); ++k)
-        if (evaluated[k].run && steady(*evaluated[k].run)) order.push_back(k);
+        if (evaluated[k].run && runner::steady(*evaluated[k].run)) order.push_back(k);
     if (order.empty()) throw std::logic_error("tsim explore: a climb with no candidate that ran");
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         return objective_of(*evaluated[a].run, objective) < objective_of(*evaluated[b].run, objective);

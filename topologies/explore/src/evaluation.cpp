@@ -6,6 +6,7 @@
 #include "tsim/explore/candidate_variant.hpp"
 #include "tsim/network/crossbar_assignment.hpp"
 #include "tsim/runner/experiment_runner.hpp"
+#include "tsim/runner/steady_state.hpp"
 #include "tsim/sweep/parallel_map.hpp"
 
 namespace tsim::explore {
@@ -52,12 +53,10 @@ kernel::Picoseconds objective_of(const runner::VariantRun& run, Objective object
     return objective == Objective::period ? run.period : run.latency;
 }
 
-bool steady(const runner::VariantRun& run) { return run.period >= run.bound; }
-
 std::vector<std::size_t> pareto_front(const std::vector<Evaluated>& evaluated, Objective objective) {
     std::vector<std::size_t> order;
     for (std::size_t k = 0; k < evaluated.size(); ++k)
-        if (evaluated[k].run && steady(*evaluated[k].run)) order.push_back(k);
+        if (evaluated[k].run && runner::steady(*evaluated[k].run)) order.push_back(k);
     // By processors, then objective, then candidate order: a point is on the front when its
     // objective is smaller than that of every point before it.
     const auto value = [&](std::size_t k) { return objective_of(*evaluated[k].run, objective); };

@@ -15,6 +15,7 @@
 #include "tsim/runner/run_report.hpp"
 #include "tsim/formats/robot_json.hpp"
 #include "tsim/runner/sequential_baseline.hpp"
+#include "tsim/runner/steady_state.hpp"
 
 namespace tsim::sweep {
 
@@ -64,13 +65,16 @@ SimulatedRun simulate(const SweepRun& run, const Experiment& e, const dynamics::
 // The run report's row of each variant (run_report_writers.hpp), then the torque error. The
 // times come from the run's own simulation or from the shared one of the same system; the
 // torques from its own simulation, or else from the dynamics library (shared_simulations.hpp).
-std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* shared) {
+std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* shared, const NotSteadySink& not_steady) {
     const Experiment e = read_experiment(run.experiment, run.file);
     const dynamics::Robot robot = load_robot(e.robot_path);
     const auto own = [&] { return simulate(run, e, robot); };
     const SharedSimulations::Result result =
         shared ? shared->get(run.index, own) : SharedSimulations::Result{std::make_shared<SimulatedRun>(own()), true};
     std::vector<VariantRun> runs = result.run->variants;
+    if (not_steady)
+        for (const auto& r : runs)
+            if (!steady(r)) not_steady(run, r);
     if (!result.simulated)
         for (auto& r : runs) r.tau = library_torques(e, robot, r.variant, e.samples);
     RunReport report{run_report_header(e, robot.joints(), e.samples), {}};
@@ -123,8 +127,10 @@ MetricRow sweep_row(const RunReport& report, const VariantReport& variant, const
     return row;
 }
 
-RunFunction experiment_run_function(std::shared_ptr<SharedSimulations> shared) {
-    return [shared = std::move(shared)](const SweepRun& run) { return run_experiment(run, shared.get()); };
+RunFunction experiment_run_function(std::shared_ptr<SharedSimulations> shared, NotSteadySink not_steady) {
+    return [shared = std::move(shared), not_steady = std::move(not_steady)](const SweepRun& run) {
+        return run_experiment(run, shared.get(), not_steady);
+    };
 }
 
 }  // namespace tsim::sweep

@@ -13,7 +13,7 @@
 // assignment of tasks to processors before the others) not stood on by an earlier climb, until
 // the runs are spent. A memo of every placement simulated (the search's
 // candidates included) means none is simulated twice: a neighbour found there costs no run. A
-// run below its bound (steady(), design_space.hpp) is never moved to. The result is the best
+// run below its bound (runner::steady, tsim/runner/steady_state.hpp) is never moved to. The result is the best
 // placement reached. Deterministic: each batch depends only on earlier results, so the result is
 // the same whatever the threads.
 //

@@ -125,12 +125,9 @@ std::vector<Evaluated> evaluate(const EvaluationSetting& setting, const std::vec
 enum class Objective { period, latency };
 kernel::Picoseconds objective_of(const runner::VariantRun& run, Objective objective);
 
-// Whether a run's period is at least its placement's lower bound (period_bound.hpp), which every
-// steady state respects. One below it has not reached its steady state in the samples simulated
-// (its steady window caught the pipeline filling or draining: more samples settle it), so its
-// period is not that of the placement: it is shown, but the front, the best and the climbs pass
-// it over.
-bool steady(const runner::VariantRun& run);
+// A run below its placement's lower bound has not reached its steady state in the samples
+// simulated (runner::steady, tsim/runner/steady_state.hpp), so its period is not that of the
+// placement: it is shown, but the front, the best and the climbs pass it over.
 
 // The indices of the Pareto front of processors (used by F and B tasks) against the objective,
 // among the candidates that ran and are steady: no other candidate has at most as many processors and a smaller
