@@ -71,6 +71,46 @@ TEST_CASE("tsim sweep writes the same bytes whatever --jobs, and merged shards a
     CHECK(rows == 4);
 }
 
+// The sweep above runs 6 samples: the sequential version on one T805 completes its samples in
+// pairs (a short and a long interval), and its 6-sample window holds one interval, the short one,
+// so its period is below its lower bound. That bound is its formula, N(t(F_i) + t(B_i)), the
+// compute of one CPU running every task with no message between transputers
+// (topologies/runner/README.md, "Lower bound"), so the table itself says which rows are below it.
+TEST_CASE("tsim sweep warns of each run below its lower bound, in run order whatever --jobs, and exits 0") {
+    const tsim::test::ScratchDir s("tsim-sweep-not-steady");
+    { std::ofstream(s / "sweep.json") << sweep_text; }
+    const auto one = tsim::test::run_tsim({"sweep", s / "sweep.json", "--out", s / "one.csv", "--jobs", "1"}, s.dir);
+    const auto two = tsim::test::run_tsim({"sweep", s / "sweep.json", "--out", s / "two.csv", "--jobs", "2"}, s.dir);
+    CHECK(one.code == 0);
+    CHECK(two.code == 0);
+    CHECK(two.stderr_text == one.stderr_text);
+
+    std::istringstream in(read_file(s / "one.csv"));
+    std::string line;
+    std::getline(in, line);
+    const auto header = tsim::sweep::split_csv_line(line);
+    const auto column = [&](const std::string& name) {
+        const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+        REQUIRE(c < header.size());
+        return c;
+    };
+    const std::size_t variant = column("variant"), period = column("period_s"), formula = column("formula_s");
+    std::size_t below = 0;
+    while (std::getline(in, line)) {
+        const auto fields = tsim::sweep::split_csv_line(line);
+        if (fields[variant] != "sequential") continue;
+        const bool warned = one.stderr_text.find("sweep run " + fields[0] + " of 4 (") != std::string::npos;
+        INFO("run " << fields[0]);
+        CHECK(warned == (std::stod(fields[period]) < std::stod(fields[formula])));
+        below += warned;
+    }
+    CHECK(below == 2);
+    // One line per warned run, nothing else.
+    CHECK(static_cast<std::size_t>(std::count(one.stderr_text.begin(), one.stderr_text.end(), '\n')) == below);
+    CHECK(one.stderr_text.rfind("tsim sweep: warning: ", 0) == 0);
+    CHECK(one.stderr_text.find("sequential (host_fed): period ") != std::string::npos);
+}
+
 TEST_CASE("a deadlock in a sweep run exits 3 naming the run, and the runs before it stay in the table") {
     const tsim::test::ScratchDir s("tsim-sweep-deadlock");
     // The hand-written mapping of the bad-input corpus: double-buffered it runs, single-buffered

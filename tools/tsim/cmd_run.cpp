@@ -146,7 +146,8 @@ void register_run(CLI::App& app, CommandRunner& runner) {
         "Example: tsim run configs/experiments/fast9_puma560.json --samples 30 --set link_speed_mbit_s=10");
     auto o = std::make_shared<RunOptions>();
     cmd->add_option("EXPERIMENT", o->experiment, "experiment file (JSON)")->required();
-    cmd->add_option("--samples", o->samples, "number of samples to simulate (default: the experiment's)");
+    cmd->add_option("--samples", o->samples, "number of samples to simulate (default: the experiment's); a run too short\n"
+                                             "for its steady state (its period below its lower bound) is warned of on stderr");
     cmd->add_option("--set", o->settings, "KEY=VALUE: change the experiment before it is read (repeatable), e.g.\n"
                                           "samples=50, link_speed_mbit_s=10, overrides.cpu.clock_mhz.value=25,\n"
                                           "implementation=specialised (task code per link; default general: the paper's one routine)");

@@ -7,7 +7,9 @@
 // of one or more samples) to the last whole cycle completed before the drain: before the last
 // sample's first q leaves (after that nothing new enters the network, so the samples still in
 // flight complete faster), and at most to `last` - 1. A run too short for two cycles of such a
-// window falls back to samples first .. last - 1.
+// window falls back to samples first .. last - 1, unchecked for repetition: it may hold the
+// pipelines filling, part of a cycle or the drain, and a period below the run's lower bound says
+// so (tsim/runner/steady_state.hpp).
 #include <cstddef>
 #include <functional>
 #include <optional>
