@@ -198,10 +198,14 @@ int run_sweep_command(const SweepCommandOptions& o) {
     options.progress = [&](std::size_t d, std::size_t total) { progress.update(d, total); };
     const auto shared = o.no_share ? nullptr : std::make_shared<SharedSimulations>(SweepSystems(sweep, shard, done));
     NotSteadyRuns not_steady(sweep);
-    const std::size_t ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared, not_steady), options,
-                                      [&](std::string_view header, std::string_view rows) {
-                                          table.append(writer.text_for(header, rows));
-                                      });
+    std::size_t ran = 0;
+    try {
+        ran = run_sweep(sweep, naming_deadlocked_run(sweep, shared, not_steady), options,
+                        [&](std::string_view header, std::string_view rows) { table.append(writer.text_for(header, rows)); });
+    } catch (const SimulatedDeadlock&) {
+        not_steady.print();  // of the runs before the deadlocked one, whose rows the table keeps
+        throw;
+    }
     // A shard with no run gets its table all the same (for tsim merge): its identity file and an
     // empty table (the header comes from a run's report).
     if (!table.exists()) table.append("");
