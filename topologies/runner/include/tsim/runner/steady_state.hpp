@@ -1,8 +1,8 @@
 #pragma once
 // Whether a run reached its steady state in the samples simulated, judged by its own lower bound
 // (period_bound.hpp): every steady state's period is at least the bound, so a period below it is
-// not that of the placement. It comes from a steady window that caught the pipelines filling (the
-// first samples' intervals are short while the later stages' backlog forms), part of a cycle of
+// not that of the placement. It comes from a steady window that caught the pipelines filling (while
+// the queues form each sample's latency grows, so the intervals are short), part of a cycle of
 // unequal intervals (a window of a cycle-2 pipeline that holds one more short interval than long
 // ones), or the drain: a run too short for the settled window falls back to the fixed one
 // (steady_window.hpp), which nothing checks for repetition. More samples settle it.
