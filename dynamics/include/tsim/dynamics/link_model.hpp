@@ -6,16 +6,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "tsim/dynamics/joint_constants.hpp"
 #include "tsim/dynamics/robot.hpp"
 #include "tsim/dynamics/scalar_types.hpp"
 
 namespace tsim::dynamics {
 
 template <class S>
-struct LinkModel {
-    JointType joint = JointType::revolute;
-    S a{}, d{}, theta{};           // DH constants: theta is the angle offset, d the offset of a prismatic joint
-    S cos_alpha{}, sin_alpha{};
+struct LinkModel : JointConstants<S> {
     S mass{};
     Vec3<S> first_moment;          // n_i
     Mat3<S> pseudo_inertia;        // J_i
@@ -35,13 +33,8 @@ struct RobotModel {
 template <class S>
 LinkModel<S> make_link_model(const Link& link) {
     LinkModel<S> m;
-    m.joint = link.joint;
-    m.a = S(link.dh.a);
-    m.d = S(link.dh.d);
-    m.theta = S(link.dh.theta);
+    static_cast<JointConstants<S>&>(m) = joint_constants<S>(link);
     const double ca = std::cos(link.dh.alpha), sa = std::sin(link.dh.alpha);
-    m.cos_alpha = S(ca);
-    m.sin_alpha = S(sa);
     m.mass = S(link.mass);
     m.first_moment = first_moment(link).template cast<S>();
     m.pseudo_inertia = pseudo_inertia(link).template cast<S>();

@@ -7,16 +7,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "tsim/dynamics/joint_constants.hpp"
 #include "tsim/dynamics/robot.hpp"
 #include "tsim/dynamics/scalar_types.hpp"
 
 namespace tsim::dynamics::newton_euler {
 
 template <class S>
-struct LinkConstants {
-    JointType joint = JointType::revolute;
-    S a{}, d{}, theta{};            // DH constants: theta and d are the offsets of q for revolute / prismatic
-    S cos_alpha{}, sin_alpha{};
+struct LinkConstants : JointConstants<S> {
     S cos_theta{}, sin_theta{};     // prismatic only: the fixed angle of {i-1}R_i
     // p*_i = {i}R_{i-1} {i-1}p_i = (a, d sin alpha, d cos alpha): the origin of frame i seen from frame
     // i-1's origin, in frame i's axes. A constant for a revolute joint (prismatic: d varies with q).
@@ -37,13 +35,8 @@ struct Model {
 template <class S>
 LinkConstants<S> make_link_constants(const Link& link) {
     LinkConstants<S> m;
-    m.joint = link.joint;
-    m.a = S(link.dh.a);
-    m.d = S(link.dh.d);
-    m.theta = S(link.dh.theta);
+    static_cast<JointConstants<S>&>(m) = joint_constants<S>(link);
     const double ca = std::cos(link.dh.alpha), sa = std::sin(link.dh.alpha);
-    m.cos_alpha = S(ca);
-    m.sin_alpha = S(sa);
     m.cos_theta = S(std::cos(link.dh.theta));
     m.sin_theta = S(std::sin(link.dh.theta));
     m.origin = Vec3<S>(S(link.dh.a), S(link.dh.d * sa), S(link.dh.d * ca));
