@@ -53,7 +53,10 @@ def same_table(a, b):
     have added columns); "byte-identical" when they are the same bytes."""
     if a == b:
         return "byte-identical"
-    ra, rb = list(csv.DictReader(io.StringIO(a.decode()))), list(csv.DictReader(io.StringIO(b.decode())))
+    def rows(table):  # an older table may open with its identity as a comment line
+        return list(csv.DictReader(line for line in io.StringIO(table.decode()) if not line.startswith("#")))
+
+    ra, rb = rows(a), rows(b)
     shared = [c for c in (ra[0].keys() if ra else []) if rb and c in rb[0]]
     if len(ra) == len(rb) and all(x[c] == y[c] for x, y in zip(ra, rb) for c in shared):
         added = [c for c in rb[0] if c not in ra[0]] if rb else []
