@@ -4,6 +4,7 @@
 // deadlocking run exits 3 leaving the runs before it in the table.
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -76,7 +77,8 @@ TEST_CASE("tsim sweep writes the same bytes whatever --jobs, and merged shards a
 // so its period is below its lower bound. That bound is its formula, N(t(F_i) + t(B_i)), the
 // compute of one CPU running every task with no message between transputers
 // (topologies/runner/README.md, "Lower bound"), so the table itself says which rows are below it.
-TEST_CASE("tsim sweep warns of each run below its lower bound, in run order whatever --jobs, and exits 0") {
+// The modified runs' speedups are against a hidden sequential run, which is warned of in the same way.
+TEST_CASE("tsim sweep warns of each run below its lower bound, hidden baselines included, in run order whatever --jobs, and exits 0") {
     const tsim::test::ScratchDir s("tsim-sweep-not-steady");
     { std::ofstream(s / "sweep.json") << sweep_text; }
     const auto one = tsim::test::run_tsim({"sweep", s / "sweep.json", "--out", s / "one.csv", "--jobs", "1"}, s.dir);
@@ -94,19 +96,38 @@ TEST_CASE("tsim sweep warns of each run below its lower bound, in run order what
         REQUIRE(c < header.size());
         return c;
     };
-    const std::size_t variant = column("variant"), period = column("period_s"), formula = column("formula_s");
-    std::size_t below = 0;
-    while (std::getline(in, line)) {
-        const auto fields = tsim::sweep::split_csv_line(line);
-        if (fields[variant] != "sequential") continue;
-        const bool warned = one.stderr_text.find("sweep run " + fields[0] + " of 4 (") != std::string::npos;
+    const std::size_t variant = column("variant"), period = column("period_s"), formula = column("formula_s"),
+                      speed = column("link_speed_mbit_s");
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) rows.push_back(tsim::sweep::split_csv_line(line));
+    REQUIRE(rows.size() == 4);
+    // Each stderr line names its run; a modified run's line is about its hidden sequential baseline,
+    // the same system as the sequential run at its link speed, so it is warned exactly when that run is.
+    const auto line_of = [&](const std::string& run) {
+        std::istringstream lines(one.stderr_text);
+        std::string l;
+        while (std::getline(lines, l))
+            if (l.find("sweep run " + run + " of 4 (") != std::string::npos) return l;
+        return std::string();
+    };
+    std::map<std::string, bool> below_at_speed;
+    for (const auto& fields : rows)
+        if (fields[variant] == "sequential") below_at_speed[fields[speed]] = std::stod(fields[period]) < std::stod(fields[formula]);
+    std::size_t warned = 0;
+    for (const auto& fields : rows) {
         INFO("run " << fields[0]);
-        CHECK(warned == (std::stod(fields[period]) < std::stod(fields[formula])));
-        below += warned;
+        const std::string l = line_of(fields[0]);
+        const bool baseline = l.find("the speedup's baseline, sequential (host_fed): period ") != std::string::npos;
+        if (fields[variant] == "sequential") {
+            CHECK((!l.empty() && !baseline) == below_at_speed.at(fields[speed]));
+        } else {
+            CHECK((!l.empty() && baseline) == below_at_speed.at(fields[speed]));
+        }
+        warned += !l.empty();
     }
-    CHECK(below == 2);
+    CHECK(warned == 4);
     // One line per warned run, nothing else.
-    CHECK(static_cast<std::size_t>(std::count(one.stderr_text.begin(), one.stderr_text.end(), '\n')) == below);
+    CHECK(static_cast<std::size_t>(std::count(one.stderr_text.begin(), one.stderr_text.end(), '\n')) == warned);
     CHECK(one.stderr_text.rfind("tsim sweep: warning: ", 0) == 0);
     CHECK(one.stderr_text.find("sequential (host_fed): period ") != std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "runner_test_support.hpp"
+#include "tsim/runner/sequential_baseline.hpp"
 #include "tsim/runner/steady_state.hpp"
 
 using namespace tsim::formats;
@@ -46,6 +47,35 @@ TEST_CASE("a run too short to reach its steady state is flagged, the same run wi
                 CHECK(steady(r));
             }
     }
+}
+
+// The speedup's baseline when the experiment lists no sequential variant is a run of its own,
+// judged as every run: the same sequential version on one T805 as above, so flagged at 10 samples
+// and not at 20. A listed sequential variant is the baseline, with no run of its own.
+TEST_CASE("a speedup's hidden sequential baseline too short to reach its steady state is flagged", "[steady][runner]") {
+    const Experiment e = experiment_of(experiment_json({{"variants", {"modified"}}}));
+    REQUIRE(e.variants.size() == 1);
+    const tsim::dynamics::Robot robot = load_robot(e.robot_path);
+    const tsim::network::HardwareSet hardware = load_hardware(e);
+    const std::vector<tsim::kernel::Picoseconds> periods{tsim::kernel::Picoseconds(1)};  // the modified run's: not used
+    for (const Feeding feeding : {Feeding::host_fed, Feeding::free_running}) {
+        INFO(to_string(feeding));
+        const SequentialBaseline too_short = sequential_baseline(e, periods, robot, hardware, 10, feeding);
+        REQUIRE(too_short.simulated);
+        CHECK(too_short.period == too_short.simulated->period);
+        CHECK(too_short.simulated->bound == tsim::kernel::Picoseconds(2'175'300'000));
+        CHECK_FALSE(steady(*too_short.simulated));
+        CHECK(not_steady_message(*too_short.simulated, true)
+                  .rfind("the speedup's baseline, sequential (" + std::string(to_string(feeding)) + "): period ", 0) == 0);
+        const SequentialBaseline settled = sequential_baseline(e, periods, robot, hardware, 20, feeding);
+        REQUIRE(settled.simulated);
+        CHECK(steady(*settled.simulated));
+    }
+    const Experiment listed = experiment_of(experiment_json({{"variants", {"sequential", "modified"}}}));
+    const std::vector<tsim::kernel::Picoseconds> listed_periods{tsim::kernel::Picoseconds(7), tsim::kernel::Picoseconds(9)};
+    const SequentialBaseline b = sequential_baseline(listed, listed_periods, robot, hardware, 10, Feeding::host_fed);
+    CHECK(b.period == tsim::kernel::Picoseconds(7));
+    CHECK_FALSE(b.simulated);
 }
 
 // The invariant on what ships: every variant of every experiment in configs/experiments, run with

@@ -100,13 +100,13 @@ int run(const RunOptions& o) {
         free_running_periods.push_back(free_running.back().period);
     }
     // Speedup against the sequential version fed the same way.
-    const Picoseconds host_fed_baseline = sequential_baseline(e, host_fed_periods, robot, hardware, samples, Feeding::host_fed);
-    const Picoseconds free_baseline =
+    const SequentialBaseline host_fed_baseline = sequential_baseline(e, host_fed_periods, robot, hardware, samples, Feeding::host_fed);
+    const SequentialBaseline free_baseline =
         sequential_baseline(e, free_running_periods, robot, hardware, samples, Feeding::free_running);
     RunReport report{run_report_header(e, host_fed.front().tau.front().size(), host_fed.front().samples), {}};
     for (std::size_t k = 0; k < host_fed.size(); ++k) {
-        const MeasuredRun runs[] = {{&host_fed[k], speedup(host_fed_baseline, host_fed[k].period)},
-                                    {&free_running[k], speedup(free_baseline, free_running[k].period)}};
+        const MeasuredRun runs[] = {{&host_fed[k], speedup(host_fed_baseline.period, host_fed[k].period)},
+                                    {&free_running[k], speedup(free_baseline.period, free_running[k].period)}};
         report.variants.push_back(variant_report(runs));
     }
 
@@ -133,6 +133,9 @@ int run(const RunOptions& o) {
     for (std::size_t k = 0; k < host_fed.size(); ++k)
         for (const VariantRun* r : {&host_fed[k], &free_running[k]})
             if (!steady(*r)) std::fprintf(stderr, "tsim run: warning: %s (--samples)\n", not_steady_message(*r).c_str());
+    for (const SequentialBaseline* b : {&host_fed_baseline, &free_baseline})
+        if (b->simulated && !steady(*b->simulated))
+            std::fprintf(stderr, "tsim run: warning: %s (--samples)\n", not_steady_message(*b->simulated, true).c_str());
     return exit_ok;
 }
 

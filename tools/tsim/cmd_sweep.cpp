@@ -134,8 +134,9 @@ std::string run_name(const Sweep& sweep, const SweepRun& r) {
 class NotSteadyRuns {
 public:
     explicit NotSteadyRuns(const Sweep& sweep) : sweep_(sweep) {}
-    void add(const SweepRun& r, const VariantRun& v) {
-        std::string line = fmt::format("tsim sweep: warning: {}: {} (\"samples\")", run_name(sweep_, r), not_steady_message(v));
+    void add(const SweepRun& r, const VariantRun& v, bool baseline) {
+        std::string line =
+            fmt::format("tsim sweep: warning: {}: {} (\"samples\")", run_name(sweep_, r), not_steady_message(v, baseline));
         const std::lock_guard<std::mutex> lock(mutex_);
         lines_.emplace(r.index, std::move(line));  // a run's variants in their order
     }
@@ -152,7 +153,7 @@ private:
 // The experiment runner, with a deadlock naming the sweep run it happened in. The engine writes
 // the runs before it, so the table keeps them and a resumed sweep starts at this run.
 RunFunction naming_deadlocked_run(const Sweep& sweep, std::shared_ptr<SharedSimulations> shared, NotSteadyRuns& not_steady) {
-    auto sink = [&not_steady](const SweepRun& r, const VariantRun& v) { not_steady.add(r, v); };
+    auto sink = [&not_steady](const SweepRun& r, const VariantRun& v, bool baseline) { not_steady.add(r, v, baseline); };
     return [&sweep, run = experiment_run_function(std::move(shared), sink)](const SweepRun& r) {
         try {
             return run(r);

@@ -58,7 +58,9 @@ SimulatedRun simulate(const SweepRun& run, const Experiment& e, const dynamics::
         out.variants.push_back(run_variant({.experiment = e, .variant = v, .robot = robot, .hardware = hardware, .samples = e.samples, .feeding = run.feeding}));
         periods.push_back(out.variants.back().period);
     }
-    out.sequential = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
+    runner::SequentialBaseline baseline = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
+    out.sequential = baseline.period;
+    out.baseline = std::move(baseline.simulated);
     return out;
 }
 
@@ -74,7 +76,8 @@ std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* sh
     std::vector<VariantRun> runs = result.run->variants;
     if (not_steady)
         for (const auto& r : runs)
-            if (!steady(r)) not_steady(run, r);
+            if (!steady(r)) not_steady(run, r, false);
+    if (not_steady && result.run->baseline && !steady(*result.run->baseline)) not_steady(run, *result.run->baseline, true);
     if (!result.simulated)
         for (auto& r : runs) r.tau = library_torques(e, robot, r.variant, e.samples);
     RunReport report{run_report_header(e, robot.joints(), e.samples), {}};

@@ -3,6 +3,7 @@
 // sequential version on one T805 (the paper's speedup is against the one-processor programme,
 // dynamics/README.md). `tsim run` and `tsim sweep` report against the same baseline.
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "tsim/dynamics/robot.hpp"
@@ -13,10 +14,18 @@
 
 namespace tsim::runner {
 
+// The baseline's period, and the run simulated for it when the experiment lists no sequential
+// variant (its torques dropped): whether that run reached its steady state is the baseline's
+// (steady_state.hpp), and nothing else reports it.
+struct SequentialBaseline {
+    kernel::Picoseconds period;
+    std::optional<VariantRun> simulated;
+};
+
 // `periods[k]` is the simulated period of `experiment.variants[k]`. The baseline is the period of
 // the experiment's first sequential variant if it has one; otherwise the sequential version is
 // simulated for `samples` samples on one T805 of the first variant's platform, fed as `periods` were.
-kernel::Picoseconds sequential_baseline(const formats::Experiment& experiment, std::span<const kernel::Picoseconds> periods,
+SequentialBaseline sequential_baseline(const formats::Experiment& experiment, std::span<const kernel::Picoseconds> periods,
                                      const dynamics::Robot& robot, const network::HardwareSet& hardware, std::size_t samples,
                                      formats::Feeding feeding = formats::Feeding::host_fed);
 

@@ -16,7 +16,8 @@ bool steady(const VariantRun& run) noexcept;
 
 // The warning `tsim run` and `tsim sweep` print for a run that is not steady (after their
 // "tsim CMD: warning: " and any context), without a newline: the variant and feeding, its period
-// against its bound in microseconds, the samples and the steady window.
-std::string not_steady_message(const VariantRun& run);
+// against its bound in microseconds, the samples and the steady window. `baseline`: the run is the
+// hidden sequential run a speedup is measured against (sequential_baseline.hpp), and says so.
+std::string not_steady_message(const VariantRun& run, bool baseline = false);
 
 }  // namespace tsim::runner

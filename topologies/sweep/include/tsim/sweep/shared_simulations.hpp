@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "tsim/kernel/time.hpp"
@@ -22,10 +23,12 @@
 
 namespace tsim::sweep {
 
-// What simulating a run's experiment gives: each variant's run and the sequential baseline's period.
+// What simulating a run's experiment gives: each variant's run and the sequential baseline's period,
+// with the run simulated for it when the experiment lists no sequential variant.
 struct SimulatedRun {
     std::vector<runner::VariantRun> variants;
     kernel::Picoseconds sequential;
+    std::optional<runner::VariantRun> baseline;
 };
 
 class SharedSimulations {

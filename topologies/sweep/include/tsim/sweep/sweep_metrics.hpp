@@ -18,8 +18,9 @@
 namespace tsim::sweep {
 
 // Told of each variant of a run whose period is below its lower bound (not steady,
-// tsim/runner/steady_state.hpp); called from the threads the runs run on.
-using NotSteadySink = std::function<void(const SweepRun& run, const runner::VariantRun& variant)>;
+// tsim/runner/steady_state.hpp), and of the run's hidden sequential baseline (`baseline` true);
+// called from the threads the runs run on.
+using NotSteadySink = std::function<void(const SweepRun& run, const runner::VariantRun& variant, bool baseline)>;
 
 // With `shared`, runs that simulate the same system share one simulation (shared_simulations.hpp);
 // with nullptr every run is simulated. `not_steady` (if set) hears of the runs that are not steady.
