@@ -228,9 +228,11 @@ void register_sweep(CLI::App& app, CommandRunner& runner) {
         "Run every run of a sweep (a base experiment and the parameters to vary: \"vary\" their product,\n"
         "\"zip\" groups changed together, \"each\" one at a time after the base run) and write one CSV\n"
         "row per run and variant: the run index, the varied parameters (empty: the base experiment's\n"
-        "value), then every metric of the run\n"
-        "report (units in the column names). Rerunning resumes: runs already in the table are\n"
-        "skipped. The table's bytes do not depend on --jobs. Parameters:\n" +
+        "value), then every metric of the run report (units in the column names). Rerunning\n"
+        "resumes: runs already in the table are skipped. The table's bytes do not depend on --jobs.\n"
+        "A run whose period is below its lower bound (too few samples for its steady state; its\n"
+        "speedup's hidden sequential baseline too) is written as measured and warned of on stderr\n"
+        "after the sweep. Parameters:\n" +
             describe_sweep_parameters() +
             "Example: tsim sweep configs/sweeps/link_speed_variant.json --out results.csv --jobs 2");
     cmd->add_option("sweep", options->sweep, "the sweep file")->required();
