@@ -4,86 +4,86 @@ algorithms: the Lagrangian (lagrange) against Newton-Euler (newton_euler) on gen
 period, lagrange / newton_euler (* within 25%: at most 1.25 times)
     host fed                         free running
   N sequential prediction   modified  sequential prediction   modified
-  2      1.96       1.64       1.88        1.96       1.81       1.91
-  3      1.79       1.08*      1.45        1.95       1.88       2.43
-  4      1.86       1.29       1.12*       1.95       1.79       2.10
-  5      1.89       1.26       1.02*       1.95       1.75       2.09
-  6      1.88       1.15*      1.14*       1.95       1.81       2.05
-  7      1.86       1.09*      1.08*       1.95       1.82       2.05
-  8      1.88       1.06*      1.07*       1.95       1.82       2.05
-  9      1.88       1.26       1.12*       1.95       1.82       1.99
- 10      1.87       1.02*      1.04*       1.95       1.82       1.99
- 11      1.87       1.08*      1.05*       1.95       1.82       1.99
- 12      1.86       1.10*      1.06*       1.95       1.82       1.99
-within 25% (period): host fed prediction at N = 3, 6-8, 10-12; host fed modified at N = 4-12; nowhere else
+  2      1.86       1.64       1.98        1.96       1.81       2.19
+  3      1.90       1.08*      1.75        1.96       1.88       2.19
+  4      1.86       1.29       1.27        1.95       1.80       2.21
+  5      1.89       1.26       1.11*       1.95       1.75       2.21
+  6      1.89       1.15*      1.13*       1.95       1.80       2.08
+  7      1.89       1.09*      1.13*       1.95       1.82       2.08
+  8      1.88       1.06*      1.06*       1.95       1.82       2.08
+  9      1.88       1.26       1.15*       1.95       1.82       2.08
+ 10      1.87       1.02*      1.04*       1.95       1.82       2.08
+ 11      1.87       1.08*      1.04*       1.95       1.82       2.08
+ 12      1.87       1.10*      1.05*       1.95       1.82       2.08
+within 25% (period): host fed prediction at N = 3, 6-8, 10-12; host fed modified at N = 5-12; nowhere else
 
 latency, lagrange / newton_euler (* within 25%: at most 1.25 times)
     host fed                         free running
   N sequential prediction   modified  sequential prediction   modified
-  2      1.85       2.58       1.84        1.84       3.59       2.06
-  3      1.76       2.91       2.04        1.82       4.23       2.04
-  4      1.84       3.53       1.67        1.92       3.30       2.06
-  5      1.89       3.66       1.50        1.95       3.46       1.88
-  6      1.89       3.76       1.44        1.96       2.92       1.95
-  7      1.89       4.05       1.36        1.98       2.85       2.05
-  8      2.04       4.06       1.34        1.99       2.68       2.20
-  9      2.02       4.81       1.33        1.99       2.70       2.17
- 10      2.01       3.72       1.26        2.00       2.72       2.29
- 11      2.04       5.22       1.24*       2.00       2.67       2.28
- 12      2.04       5.45       1.24*       2.01       2.70       2.32
+  2      1.69       2.58       2.07        1.81       3.67       2.16
+  3      1.71       2.91       2.80        1.78       4.66       2.17
+  4      1.76       3.53       2.06        1.79       3.71       2.09
+  5      1.80       3.66       1.81        1.88       4.44       2.00
+  6      1.84       3.76       1.45        1.92       3.04       1.96
+  7      1.88       4.05       1.39        1.94       3.01       2.01
+  8      1.86       4.06       1.34        1.95       2.89       2.10
+  9      1.88       4.81       1.34        1.96       2.76       2.25
+ 10      1.89       3.72       1.26        1.97       2.78       2.34
+ 11      1.97       5.22       1.24*       1.98       2.70       2.41
+ 12      1.96       5.45       1.23*       1.99       2.60       2.53
 within 25% (latency): host fed modified at N = 11-12; nowhere else
 
 host fed = free running + host I/O (us): each algorithm's (L lagrange, NE newton_euler) free-running period and its host I/O, the host-fed period minus the free-running one
     prediction                              modified
   N    L free    L host   NE free   NE host     L free    L host   NE free   NE host
-  2    315.11     61.66    173.78     56.33     418.06     70.94    218.45     41.61
-  3    326.06     70.64    173.66    195.27     446.60     85.89    183.78    184.35
-  4    326.06    303.14    181.82    305.86     449.69     82.46    214.11    259.47
-  5    326.10    442.63    186.04    425.69     450.22    161.64    215.48    382.42
-  6    421.04    413.14    233.19    493.00     442.66    363.06    215.48    493.75
-  7    421.04    530.01    231.69    641.69     442.66    459.26    215.48    621.75
-  8    421.04    624.36    231.90    755.67     442.66    575.24    215.48    737.72
-  9    421.04    970.10    231.69    868.58     442.66    765.13    222.04    851.78
- 10    421.04    829.64    231.69    999.11     442.66    779.57    222.04    953.25
- 11    421.04   1052.20    231.69   1127.57     442.66    922.35    222.04   1073.97
- 12    421.04   1197.80    231.69   1233.43     442.66   1063.39    222.04   1199.60
+  2    314.40     62.37    173.47     56.64     442.98     56.44    201.95     50.51
+  3    325.35     71.35    173.03    195.90     466.90    176.11    212.95    154.80
+  4    325.35    303.86    180.99    306.69     471.63    126.21    212.95    259.50
+  5    325.35    443.38    185.62    426.11     471.02    186.49    212.95    381.40
+  6    420.21    413.97    232.81    493.39     442.01    358.11    212.95    495.36
+  7    420.21    530.85    231.06    642.32     442.01    517.29    212.95    636.24
+  8    420.21    625.19    231.06    756.51     442.01    569.85    212.95    741.36
+  9    420.21    970.93    231.06    869.21     441.98    782.70    212.95    852.92
+ 10    420.21    830.47    231.06    999.74     441.98    781.29    212.95    968.04
+ 11    420.21   1053.03    231.06   1128.20     441.98    916.31    212.95   1088.33
+ 12    420.21   1198.63    231.06   1234.06     441.98   1045.18    212.95   1203.02
 
 terms of the period (us): period = compute + transfer + the breakdown of `tsim run` on the critical processor
 (compute: the task times in the formula; transfer: t(F->F) in the prediction version's); host I/O = host-fed period - free-running period
   N version     feeding       algorithm       period  compute transfer channel forward     I/O   sched    wait   share host I/O
-  2 sequential  host_fed      lagrange        805.75   725.10     0.00   37.85   16.30    4.00   22.50    0.00    0.00    25.95
-  2 sequential  host_fed      newton_euler    410.65   358.50     0.00   24.88   15.63    3.75   17.91  -10.01    0.00    11.88
-  2 sequential  free_running  lagrange        779.80   725.10     0.00   37.95    0.00    4.00   12.75    0.00    0.00        -
-  2 sequential  free_running  newton_euler    398.77   358.50     0.00   26.02    0.00    4.12   10.12    0.00    0.00        -
-  2 prediction  host_fed      lagrange        376.77   209.90   116.57    5.75   35.25    2.00   21.00  -13.70    0.00    61.66
-  2 prediction  host_fed      newton_euler    230.12   141.40    40.72    5.75   32.85    2.00   21.00  -13.60    0.00    56.33
-  2 prediction  free_running  lagrange        315.11   209.90   100.87    5.70    0.00    1.00    3.21   -5.57    0.00        -
-  2 prediction  free_running  newton_euler    173.78   141.40    29.07    5.70    0.00    1.00    3.19   -6.57    0.00        -
-  2 modified    host_fed      lagrange        489.00   362.55     0.00   17.59   43.62    2.00   27.66   35.58    0.00    70.94
-  2 modified    host_fed      newton_euler    260.07   179.25     0.00   12.75   35.40    2.00   24.19    6.48    0.00    41.61
-  2 modified    free_running  lagrange        418.06   362.55     0.00   16.91   13.65    2.00   11.81   11.14    0.00        -
-  2 modified    free_running  newton_euler    218.45   179.25     0.00   13.00    1.83    1.88    6.03   16.47    0.00        -
-  6 sequential  host_fed      lagrange       2486.90  2175.30     0.00  152.45   66.90   12.00   80.25    0.00    0.00    95.10
-  6 sequential  host_fed      newton_euler   1325.59  1075.50     0.00   97.95   66.90   12.25   67.12    5.87    0.00    99.09
-  6 sequential  free_running  lagrange       2391.80  2175.30     0.00  152.75    0.00   12.00   51.75    0.00    0.00        -
-  6 sequential  free_running  newton_euler   1226.50  1075.50     0.00   98.50    0.00   12.00   40.50    0.00    0.00        -
-  6 prediction  host_fed      lagrange        834.18   209.90   180.91   13.30   68.45    2.25   36.75  322.62    0.00   413.14
-  6 prediction  host_fed      newton_euler    726.20   141.40    64.15    8.65   54.30    2.25   32.25  423.19    0.00   493.00
-  6 prediction  free_running  lagrange        421.04   209.90   179.96   13.55   32.95    1.17   20.00  -36.48    0.00        -
-  6 prediction  free_running  newton_euler    233.19   141.40    62.92    8.90   21.20    1.17   15.38  -17.77    0.00        -
-  6 modified    host_fed      lagrange        805.71   362.55     0.00   15.70  147.55    2.25   63.09  214.57    0.00   363.06
-  6 modified    host_fed      newton_euler    709.23   179.25     0.00   11.95  135.95    2.25   60.38  319.46    0.00   493.75
-  6 modified    free_running  lagrange        442.66   362.55     0.00   17.50   13.65    2.00   11.81   35.14    0.00        -
-  6 modified    free_running  newton_euler    215.48   179.25     0.00   11.99    1.88    1.83    6.00   14.53    0.00        -
- 12 sequential  host_fed      lagrange       5065.25  4350.60     0.00  324.35  187.80   24.00  178.50    0.00    0.00   255.45
- 12 sequential  host_fed      newton_euler   2717.89  2151.00     0.00  206.30  187.80   24.50  137.62   10.67    0.00   249.99
- 12 sequential  free_running  lagrange       4809.80  4350.60     0.00  324.95    0.00   24.00  110.25    0.00    0.00        -
- 12 sequential  free_running  newton_euler   2467.90  2151.00     0.00  207.40    0.00   24.00   85.50    0.00    0.00        -
- 12 prediction  host_fed      lagrange       1618.84   209.90   195.65   13.25   26.80    2.25   15.75 1155.24    0.00  1197.80
- 12 prediction  host_fed      newton_euler   1465.12   141.40    74.09    8.65  231.30    2.25   85.50  921.93    0.00  1233.43
- 12 prediction  free_running  lagrange        421.04   209.90   191.11   12.96   17.83    1.00   12.12  -23.88    0.00        -
- 12 prediction  free_running  newton_euler    231.69   141.40    62.94    8.05   14.40    1.00   10.50   -6.60    0.00        -
- 12 modified    host_fed      lagrange       1506.05   362.55     0.00   15.70  388.27    2.25  115.38  621.90    0.00  1063.39
- 12 modified    host_fed      newton_euler   1421.64   179.25     0.00   11.95  375.95    2.25  115.50  736.75    0.00  1199.60
- 12 modified    free_running  lagrange        442.66   362.55     0.00   17.50   13.65    2.00   11.81   35.14    0.00        -
- 12 modified    free_running  newton_euler    222.04   179.25     0.00   12.41    1.87    1.80    6.00   20.71    0.00        -
+  2 sequential  host_fed      lagrange        803.50   725.10     0.00   37.85   16.30    4.00   20.25    0.00    0.00    25.20
+  2 sequential  host_fed      newton_euler    431.17   358.50     0.00   25.80   16.30    4.00   18.00    8.57    0.00    33.77
+  2 sequential  free_running  lagrange        778.30   725.10     0.00   37.95    0.00    4.00   11.25    0.00    0.00        -
+  2 sequential  free_running  newton_euler    397.40   358.50     0.00   25.82    0.00    4.08    9.00    0.00    0.00        -
+  2 prediction  host_fed      lagrange        376.77   209.90   116.57    5.75   35.25    2.00   21.00  -13.70    0.00    62.37
+  2 prediction  host_fed      newton_euler    230.12   141.40    40.72    5.75   32.85    2.00   21.00  -13.60    0.00    56.64
+  2 prediction  free_running  lagrange        314.40   209.90   100.87    5.70    0.00    1.00    3.00   -6.07    0.00        -
+  2 prediction  free_running  newton_euler    173.47   141.40    29.07    5.70    0.00    1.00    3.00   -6.70    0.00        -
+  2 modified    host_fed      lagrange        499.42   362.55     0.00   17.50   46.00    2.00   28.50   42.86    0.00    56.44
+  2 modified    host_fed      newton_euler    252.46   179.25     0.00   12.75   35.40    2.00   23.25   -0.19    0.00    50.51
+  2 modified    free_running  lagrange        442.98   362.55     0.00   17.50   13.65    2.00   11.25   36.02    0.00        -
+  2 modified    free_running  newton_euler    201.95   179.25     0.00   12.75    1.95    2.00    6.00    0.00    0.00        -
+  6 sequential  host_fed      lagrange       2481.27  2175.30     0.00  152.45   66.90   12.00   74.62    0.00    0.00    93.97
+  6 sequential  host_fed      newton_euler   1314.48  1075.50     0.00   98.08   66.90   12.12   61.88    0.00    0.00    92.48
+  6 sequential  free_running  lagrange       2387.30  2175.30     0.00  152.75    0.00   12.00   47.25    0.00    0.00        -
+  6 sequential  free_running  newton_euler   1222.00  1075.50     0.00   98.50    0.00   12.00   36.00    0.00    0.00        -
+  6 prediction  host_fed      lagrange        834.18   209.90   180.91   13.30   68.45    2.25   36.75  322.62    0.00   413.97
+  6 prediction  host_fed      newton_euler    726.20   141.40    64.15    8.65   54.30    2.25   32.25  423.19    0.00   493.39
+  6 prediction  free_running  lagrange        420.21   209.90   179.96   13.55   32.95    1.00   19.50  -36.65    0.00        -
+  6 prediction  free_running  newton_euler    232.81   141.40    62.92    8.90   21.20    1.00   15.00  -17.61    0.00        -
+  6 modified    host_fed      lagrange        800.13   362.55     0.00   15.70  147.55    2.25   62.81  209.27    0.00   358.11
+  6 modified    host_fed      newton_euler    708.30   179.25     0.00   11.95  135.95    2.25   60.00  318.91    0.00   495.36
+  6 modified    free_running  lagrange        442.01   362.55     0.00   17.50   13.65    2.00   11.25   35.06    0.00        -
+  6 modified    free_running  newton_euler    212.95   179.25     0.00   13.11    1.95    2.00    6.12   10.52    0.00        -
+ 12 sequential  host_fed      lagrange       5043.88  4350.60     0.00  324.35  187.80   24.00  157.12    0.00    0.00   243.07
+ 12 sequential  host_fed      newton_euler   2696.35  2151.00     0.00  206.42  187.80   24.38  126.75    0.00    0.00   237.45
+ 12 sequential  free_running  lagrange       4800.80  4350.60     0.00  324.95    0.00   24.00  101.25    0.00    0.00        -
+ 12 sequential  free_running  newton_euler   2458.90  2151.00     0.00  207.40    0.00   24.00   76.50    0.00    0.00        -
+ 12 prediction  host_fed      lagrange       1618.84   209.90   195.65   13.25   26.80    2.25   15.75 1155.24    0.00  1198.63
+ 12 prediction  host_fed      newton_euler   1465.12   141.40    74.09    8.65  231.30    2.25   85.50  921.93    0.00  1234.06
+ 12 prediction  free_running  lagrange        420.21   209.90   192.49   12.96   17.34    1.00   11.75  -25.23    0.00        -
+ 12 prediction  free_running  newton_euler    231.06   141.40    62.94    8.05   14.40    1.00   10.50   -7.23    0.00        -
+ 12 modified    host_fed      lagrange       1487.16   362.55     0.00   15.70  387.53    2.25  115.12  604.00    0.00  1045.18
+ 12 modified    host_fed      newton_euler   1415.97   179.25     0.00   11.95  375.95    2.25  114.75  731.82    0.00  1203.02
+ 12 modified    free_running  lagrange        441.98   362.55     0.00   17.50   13.65    2.00   11.25   35.03    0.00        -
+ 12 modified    free_running  newton_euler    212.95   179.25     0.00   13.18    1.95    2.00    6.15   10.42    0.00        -

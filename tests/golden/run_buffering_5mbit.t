@@ -3,14 +3,14 @@ fast9_puma560_buffering: 6 joints, 40 samples, dt 0.001 s, float precision, hold
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12    1353.44     833.72  1.623    2258.68    5882.51     5/1   10840.76     1.84   0.15  fast9x2
-prediction double    12    1362.37     623.63  2.185    2267.03    5937.77     4/2    7320.72     1.83   0.15  fast9x2
-modified              6    1457.49     362.55  4.020    2573.74    5146.89     4/2    8239.81     1.71   0.29  fast9x1
-modified double       6    1470.62     362.55  4.056    2593.66    5175.76     5/2    9309.88     1.69   0.28  fast9x1
+prediction           12    1353.44     833.72  1.623    2258.68    5882.51     5/1   10840.76     1.83   0.15  fast9x2
+prediction double    12    1362.37     623.63  2.185    2267.03    5937.77     4/2    7320.72     1.82   0.15  fast9x2
+modified              6    1456.58     362.55  4.018    2573.31    5145.31     4/2    8109.31     1.70   0.28  fast9x1
+modified double       6    1440.61     362.55  3.974    2565.83    5173.68     4/7    8014.69     1.72   0.29  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12     863.90     847.53  1.019    3307.18    5465.97     6/1    7938.84     2.77   0.23  fast9x2
-prediction double    12     713.98     643.57  1.109    3880.73    5569.58    10/2    9819.00     3.35   0.28  fast9x2
-modified              6     617.05     362.55  1.702    1637.46    4611.55    10/2    9814.14     3.88   0.65  fast9x1
-modified double       6     511.46     362.55  1.411    1868.68    4835.55       -          -     4.68   0.78  fast9x1
+prediction           12     862.08     847.38  1.017    3217.26    5463.72     6/1    7931.17     2.77   0.23  fast9x2
+prediction double    12     713.98     643.57  1.109    3772.23    5723.35    10/2    9816.24     3.34   0.28  fast9x2
+modified              6     616.16     362.55  1.700    1644.88    4610.80    10/1    9782.56     3.87   0.65  fast9x1
+modified double       6     518.23     362.55  1.429    1889.34    4832.30       -          -     4.61   0.77  fast9x1

@@ -3,43 +3,43 @@ fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2486.90    2175.30  1.143    6007.86    4560.68     3/2    9702.88     1.00   1.00  fast9x1
-prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.98   0.25  fast9x2
-modified              6     805.71     362.55  2.222    1494.93    3440.35     9/2    9114.69     3.09   0.51  fast9x1
+sequential            1    2481.28    2175.30  1.141    5912.52    4522.43     1/2    4522.43     1.00   1.00  fast9x1
+prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.97   0.25  fast9x2
+modified              6     800.13     362.55  2.207    1499.74    3438.85       -          -     3.10   0.52  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2391.80    2175.30  1.100    7361.30    4641.45     1/2    4641.45     1.00   1.00  fast9x1
-prediction           12     421.04     389.86  1.080    1456.03    3202.51     7/1    5049.86     5.68   0.47  fast9x2
-modified              6     442.66     362.55  1.221    1511.92    2929.93       -          -     5.40   0.90  fast9x1
+sequential            1    2387.30    2175.30  1.097    7090.98    4613.85     1/2    4613.85     1.00   1.00  fast9x1
+prediction           12     420.21     389.86  1.078    1410.12    3202.51     7/1    5046.61     5.68   0.47  fast9x2
+modified              6     442.01     362.55  1.219    1461.59    2928.43     6/1    4972.79     5.40   0.90  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 95.10 prediction 413.14 modified 363.06
+host I/O (host-fed period - free-running period): sequential 93.97 prediction 413.97 modified 358.11
 C004 connections made for prediction: a.T0.3-a.T2.0 a.T2.3-a.T4.0 a.T4.3-a.T6.0 a.T6.3-a.T8.0 a.T1.0-a.T3.0 a.T3.3-a.T5.0 a.T5.3-a.T7.0 b.T0.3-b.T2.0
 
 sequential, host_fed (steady window: samples [10, 16); formula sum over i of t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B   host->F   B->host
     1    209.90    152.65      4.25      3.35      2.55      2.15    106.29     51.44
     2    209.90    152.65      4.25      3.35      2.55      2.15    207.17     51.44
-    3    209.90    152.65      4.25      3.35      2.55      3.85    308.05     51.44
-    4    209.90    152.65      4.25      3.35      2.55      2.15    408.93     51.44
-    5    209.90    152.65      4.25      3.35      2.55      3.85    509.81     51.44
+    3    209.90    152.65      4.25      3.35      2.55      2.15    308.05     51.44
+    4    209.90    152.65      4.25      3.35      2.55      2.15    408.93    113.34
+    5    209.90    152.65      4.25      3.35      2.55      2.15    509.81     51.44
     6    209.90    152.65         -      3.35         -         -    609.74     51.44
-  period 2486.90 against a lower bound of 2175.30 for this placement and buffering
-  period - formula = 311.60 on a.T0: CPU sharing 0.00 + channel instructions 152.45 + forwarding 66.90 + I/O 12.00 + scheduling 80.25 + waiting 0.00
+  period 2481.28 against a lower bound of 2175.30 for this placement and buffering
+  period - formula = 305.98 on a.T0: CPU sharing 0.00 + channel instructions 152.45 + forwarding 66.90 + I/O 12.00 + scheduling 74.62 + waiting 0.00
   CPU utilisation: a.T0 100%
   link utilisation: a.T0.0 out 1% host out 2%
   tau (last sample): -10.9867 22.2412 0.117883 -0.0196324 -0.00827061 -0.00209664
 
 sequential, free_running (steady window: samples [10, 16); formula sum over i of t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B    src->F   B->sink
-    1    209.90    152.65      4.25      3.35      2.55      2.15      1.25      4.80
-    2    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
-    3    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
-    4    209.90    152.65      4.25      3.35      2.55      2.15      1.25     12.30
-    5    209.90    152.65      4.25      3.35      2.55      2.15      1.25     11.55
-    6    209.90    152.65         -      3.35         -         -      1.25    157.15
-  period 2391.80 against a lower bound of 2175.30 for this placement and buffering
-  period - formula = 216.50 on a.T0: CPU sharing 0.00 + channel instructions 152.75 + forwarding 0.00 + I/O 12.00 + scheduling 51.75 + waiting 0.00
+    1    209.90    152.65      4.25      3.35      2.55      2.15      1.25      8.10
+    2    209.90    152.65      4.25      3.35      2.55      2.15      1.25      4.05
+    3    209.90    152.65      4.25      3.35      2.55      2.15      1.25    170.20
+    4    209.90    152.65      4.25      3.35      2.55      2.15      1.25    169.45
+    5    209.90    152.65      4.25      3.35      2.55      2.15      1.25    166.90
+    6    209.90    152.65         -      3.35         -         -      1.25    167.95
+  period 2387.30 against a lower bound of 2175.30 for this placement and buffering
+  period - formula = 212.00 on a.T0: CPU sharing 0.00 + channel instructions 152.75 + forwarding 0.00 + I/O 12.00 + scheduling 47.25 + waiting 0.00
   CPU utilisation: a.T0 100%
   link utilisation:
   tau (last sample): -10.9867 22.2412 0.117883 -0.0196324 -0.00827061 -0.00209664
@@ -64,38 +64,38 @@ prediction, free_running (steady window: samples [10, 16); formula t(F_i)+t(F_i-
     2    209.90    152.65    100.87     56.28     49.87     29.32      1.25      1.80
     3    209.90    152.65    101.07     56.28     49.87     29.32      1.25      1.80
     4    209.90    152.65    100.58     56.28     98.36     43.00      1.25      1.80
-    5    209.90    152.65    179.96    151.54     49.38     29.32      1.25      1.80
+    5    209.90    152.65    179.96    150.59     49.38     29.32      1.25      1.80
     6    209.90    152.65         -     56.68         -         -      1.25      1.80
-  period 421.04 against a lower bound of 287.85 for this placement and buffering
-  period - formula = 31.18 on a.T8: CPU sharing 0.00 + channel instructions 13.55 + forwarding 32.95 + I/O 1.17 + scheduling 20.00 + waiting -36.48
+  period 420.21 against a lower bound of 287.85 for this placement and buffering
+  period - formula = 30.35 on a.T8: CPU sharing 0.00 + channel instructions 13.55 + forwarding 32.95 + I/O 1.00 + scheduling 19.50 + waiting -36.65
   CPU utilisation: a.T0 58% a.T1 42% a.T2 59% a.T3 43% a.T4 55% a.T5 43% a.T6 55% a.T7 46% a.T8 66% b.T0 50% b.T1 56% b.T2 40%
   link utilisation: a.T0.2 out 10% a.T0.3 out 13% a.T1.0 out 1% a.T1.1 out 2% a.T1.2 out 1% a.T2.0 out 2% a.T2.1 out 5% a.T2.2 out 10% a.T2.3 out 13% a.T3.0 out 6% a.T3.1 out 2% a.T3.2 out 1% a.T3.3 out 1% a.T4.0 out 2% a.T4.1 out 5% a.T4.2 out 10% a.T4.3 out 13% a.T5.0 out 6% a.T5.1 out 2% a.T5.2 out 1% a.T5.3 out 1% a.T6.0 out 2% a.T6.1 out 5% a.T6.2 out 10% a.T6.3 out 13% a.T7.0 out 6% a.T7.1 out 2% a.T7.2 out 2% a.T8.0 out 2% a.T8.1 out 12% a.T8.2 out 25% b.T0.1 out 11% b.T0.2 out 14% b.T0.3 out 1% b.T1.1 out 7% b.T1.2 out 10% b.T2.0 out 6% b.T2.1 out 2%
   tau (last sample): -10.5412 22.9057 0.195619 -0.0195667 -0.00723804 -0.00203354
 
 modified, host_fed (steady window: samples [10, 18); formula t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B   host->F   B->host
-    1    209.90    152.65     95.23      4.85     51.39     58.09    106.84     51.44
-    2    209.90    152.65     97.60     10.45     51.39     44.15    224.56     62.46
-    3    209.90    152.65     93.55      3.35     51.37     43.95    342.81     73.48
-    4    209.90    152.65     98.36     12.15     51.17     43.95    465.70     84.50
-    5    209.90    152.65     93.53      9.70     51.17     44.15    592.10    139.42
-    6    209.90    152.65         -      9.70         -         -    699.14    107.17
-  period 805.71 against a lower bound of 362.55 for this placement and buffering
-  period - formula = 443.16 on a.T0: CPU sharing 0.00 + channel instructions 15.70 + forwarding 147.55 + I/O 2.25 + scheduling 63.09 + waiting 214.57
-  CPU utilisation: a.T0 73% a.T1 76% a.T2 71% a.T3 67% a.T4 63% a.T5 54%
-  link utilisation: a.T0.0 out 4% a.T0.2 out 15% a.T1.1 out 12% a.T1.2 out 14% a.T2.1 out 11% a.T2.2 out 13% a.T3.1 out 11% a.T3.2 out 11% a.T4.1 out 10% a.T4.2 out 10% a.T5.1 out 9% host out 6%
+    1    209.90    152.65     94.11      6.55     51.39     52.20    106.88     51.44
+    2    209.90    152.65     98.59     12.15     51.39     44.15    224.44     62.46
+    3    209.90    152.65     93.50      3.35     51.39     44.15    341.96     73.48
+    4    209.90    152.65     93.53      3.35     51.19     44.15    462.80     94.53
+    5    209.90    152.65     93.53      3.35     51.17     45.15    581.95     95.52
+    6    209.90    152.65         -      3.35         -         -    692.13    118.34
+  period 800.13 against a lower bound of 362.55 for this placement and buffering
+  period - formula = 437.58 on a.T0: CPU sharing 0.00 + channel instructions 15.70 + forwarding 147.55 + I/O 2.25 + scheduling 62.81 + waiting 209.26
+  CPU utilisation: a.T0 74% a.T1 76% a.T2 72% a.T3 67% a.T4 63% a.T5 54%
+  link utilisation: a.T0.0 out 4% a.T0.2 out 15% a.T1.1 out 12% a.T1.2 out 14% a.T2.1 out 11% a.T2.2 out 12% a.T3.1 out 11% a.T3.2 out 11% a.T4.1 out 10% a.T4.2 out 10% a.T5.1 out 9% host out 6%
   tau (last sample): -10.5876 22.7144 0.185944 -0.0198885 -0.00736553 -0.00206368
 
-modified, free_running (steady window: samples [10, 18); formula t(F_i)+t(B_i) at i = 1)
+modified, free_running (steady window: samples [10, 16); formula t(F_i)+t(B_i) at i = 1)
     i    t(F_i)    t(B_i)    F->F+1      F->B    B+1->B    F+1->B    src->F   B->sink
-    1    209.90    152.65     77.40      3.35     51.37     43.20      1.25      1.80
-    2    209.90    152.65     77.40      9.70     51.37     42.51      1.25      2.55
-    3    209.90    152.65     77.40      9.70     51.17     43.60      1.25      2.55
-    4    209.90    152.65     77.40      3.35     51.37     43.46      1.25      2.55
-    5    209.90    152.65     83.80      3.35      2.55     42.65      1.25      2.55
+    1    209.90    152.65     83.45      3.35     51.37     43.20      1.25      1.80
+    2    209.90    152.65     77.40      3.35     51.34     43.60      1.25      3.30
+    3    209.90    152.65     77.40      3.35     51.37     42.65      1.25      3.30
+    4    209.90    152.65     77.40      3.35     51.17     43.60      1.25      1.80
+    5    209.90    152.65     90.93      3.35      2.55     42.65      1.25      2.55
     6    209.90    152.65         -      3.35         -         -      1.25      2.55
-  period 442.66 against a lower bound of 362.55 for this placement and buffering
-  period - formula = 80.11 on a.T0: CPU sharing 0.00 + channel instructions 17.50 + forwarding 13.65 + I/O 2.00 + scheduling 11.81 + waiting 35.14
-  CPU utilisation: a.T0 95% a.T1 100% a.T2 99% a.T3 96% a.T4 94% a.T5 88%
+  period 442.01 against a lower bound of 362.55 for this placement and buffering
+  period - formula = 79.46 on a.T0: CPU sharing 0.00 + channel instructions 17.50 + forwarding 13.65 + I/O 2.00 + scheduling 11.25 + waiting 35.06
+  CPU utilisation: a.T0 92% a.T1 100% a.T2 95% a.T3 91% a.T4 94% a.T5 88%
   link utilisation: a.T0.2 out 15% a.T1.1 out 14% a.T1.2 out 15% a.T2.1 out 14% a.T2.2 out 15% a.T3.1 out 14% a.T3.2 out 15% a.T4.1 out 14% a.T4.2 out 15% a.T5.1 out 14%
   tau (last sample): -10.5876 22.7144 0.185944 -0.0198885 -0.00736553 -0.00206368

@@ -3,16 +3,16 @@ fast9_puma560_wavefront: 6 joints, 40 samples, dt 0.001 s, float precision, hold
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2486.90    2175.30  1.143    6007.86    4560.68     3/2    9702.88     1.00   1.00  fast9x1
-prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.98   0.25  fast9x2
-modified              6     805.94     362.55  2.223    1494.59    3440.35     9/2    9114.69     3.09   0.51  fast9x1
-wavefront             6     621.86     362.55  1.715    6109.28    4803.52       -          -     4.00   0.67  fast9x1
+sequential            1    2481.28    2175.30  1.141    5912.52    4522.43     1/2    4522.43     1.00   1.00  fast9x1
+prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.97   0.25  fast9x2
+modified              6     803.09     362.55  2.215    1501.51    3438.85     6/8    6819.85     3.09   0.51  fast9x1
+wavefront             6     620.95     362.55  1.713    6247.81    5184.16       -          -     4.00   0.67  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2391.80    2175.30  1.100    7361.30    4641.45     1/2    4641.45     1.00   1.00  fast9x1
-prediction           12     421.15     389.86  1.080    1670.37    3202.51     7/1    5049.86     5.68   0.47  fast9x2
-modified              6     458.42     362.55  1.264    1421.02    2929.93       -          -     5.22   0.87  fast9x1
-wavefront             6     549.70     362.55  1.516    3965.85    3248.98       -          -     4.35   0.73  fast9x1
+sequential            1    2387.30    2175.30  1.097    7090.98    4613.85     1/2    4613.85     1.00   1.00  fast9x1
+prediction           12     420.21     389.86  1.078    1620.28    3202.51     7/1    5046.61     5.68   0.47  fast9x2
+modified              6     466.54     362.55  1.287    1417.72    2928.43       -          -     5.12   0.85  fast9x1
+wavefront             6     575.55     362.55  1.587    4013.30    3226.15     2/1    3749.73     4.15   0.69  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 95.10 prediction 413.03 modified 347.52 wavefront 72.16
+host I/O (host-fed period - free-running period): sequential 93.97 prediction 413.97 modified 336.55 wavefront 45.41

@@ -187,6 +187,63 @@ TEST_CASE("a par on a transputer runs its first branch at once and the last endp
     CHECK(cpu.dispatches() == 2);
 }
 
+namespace {
+Process computes(Transputer& cpu, std::int64_t cycles, Picoseconds& finished) {
+    co_await cpu.compute_cycles(cycles);
+    finished = cpu.kernel().now();
+}
+
+Process sleeps_then_computes(Kernel& k, Transputer& cpu, Picoseconds sleep, std::int64_t cycles) {
+    co_await k.delay(sleep);
+    co_await cpu.compute_cycles(cycles);
+}
+
+// A par of one branch, then `after` cycles of the parent's own.
+template <class Branch>
+Process par_then_compute(Transputer& cpu, Branch branch, std::int64_t after, Picoseconds& finished) {
+    co_await par(std::move(branch));
+    co_await cpu.compute_cycles(after);
+    finished = cpu.kernel().now();
+}
+}  // namespace
+
+// startp's first branch and the parent after the last endp are not scheduled: the transputer goes
+// on with the timeslice running (T805 datasheet, "Processes and concurrency": a process is
+// descheduled at a j or lend once it has had its timeslice and another low priority process waits).
+TEST_CASE("a par's first branch and the parent after its last endp go on in the timeslice running", "[cpu][par][scheduler]") {
+    const Picoseconds slice = microseconds(1024);
+    SECTION("the first branch runs on in its parent's slice") {
+        // P's branch and then P compute 2000 cycles each, 200 us in all, well inside the slice P was
+        // dispatched with, so Q, ready all along, waits: no timeslice, and P ends before Q starts.
+        Kernel k;
+        Transputer cpu(k, "T0", test_cpu_parameters());
+        Picoseconds p_done, q_done, branch_done;
+        cpu.spawn(par_then_compute(cpu, computes(cpu, 2000, branch_done), 2000, p_done), "P");
+        cpu.spawn(computes(cpu, 2000, q_done), "Q");
+        REQUIRE(k.run().status == RunResult::Status::completed);
+        CHECK(cpu.timeslices() == 0);
+        CHECK(p_done < q_done - 2000 * cycle);
+        CHECK(p_done < slice);
+    }
+    SECTION("the parent goes on in the slice of the branch that ended it") {
+        // P's branch sleeps 2 ms, P meanwhile blocked in the par; Q computes 10 ms. At 2 ms Q has
+        // had its slice, so at its next j/lend it gives way (timeslice 1) to the branch, dispatched
+        // with a new slice; the branch's 100 cycles end the par and P computes 2000 cycles (100 us)
+        // inside that slice, so Q waits until P ends: one timeslice in all. Were P to resume with the
+        // slice of its own dispatch at 0, expired since 1.024 ms, Q would take the CPU back for a
+        // whole slice before P's end.
+        Kernel k;
+        Transputer cpu(k, "T0", test_cpu_parameters());
+        Picoseconds p_done, q_done;
+        cpu.spawn(par_then_compute(cpu, sleeps_then_computes(k, cpu, microseconds(2000), 100), 2000, p_done), "P");
+        cpu.spawn(computes(cpu, 200'000, q_done), "Q");
+        REQUIRE(k.run().status == RunResult::Status::completed);
+        CHECK(cpu.timeslices() == 1);
+        CHECK(p_done < microseconds(2150));
+        CHECK(q_done > p_done);
+    }
+}
+
 TEST_CASE("a stretch of n cycles lasts n clock periods rounded to the picosecond, at every clock", "[cpu]") {
     // Hand-derived: 20 and 25 MHz have whole periods (50 000 and 40 000 ps); at 30 MHz a period
     // is 33 333.33 ps, so n cycles last round(n * 10^12 / (30 * 10^6)) ps. The large count's

@@ -154,6 +154,11 @@ std::coroutine_handle<> Transputer::continue_as(kernel::ProcessState& from, kern
         throw std::logic_error("tsim::t805::Transputer: '" + from.name + "' handed over the CPU of " + name_ +
                                " while not running on it");
     if (to.track != kernel::ProcessState::no_track) kernel_.record_wait_end(to);
+    // No process is scheduled here: the transputer goes on executing, only as another process
+    // (startp's first branch, or the parent after the last endp), so the timeslice running is the
+    // one that goes on. A parent that was blocked in its par would otherwise resume with the slice
+    // of its last dispatch, long expired, and be descheduled at its first j or lend.
+    to.slice_end = from.slice_end;
     current_ = &to;
     return to.suspended;
 }
