@@ -123,8 +123,29 @@ struct CyclesOptions {
     std::string precision = "double";
 };
 
-t805::Precision precision_of(const CyclesOptions& cycles) {
-    return cycles.precision == "single" ? t805::Precision::single_precision : t805::Precision::double_precision;
+// --cycles, for either algorithm: the cycles of the generated code of its two tasks (`forward`,
+// `backward`: their names and rows), as JSON (`json`) or as text; nothing without --cycles.
+struct CyclesReport {
+    std::string text;
+    Json json;
+};
+std::optional<CyclesReport> cycles_report(const CyclesOptions& cycles, bool json, const dynamics::LinkGraphs& general,
+                                          const std::vector<dynamics::LinkGraphs>& links, runner::TaskRows forward,
+                                          runner::TaskRows backward) {
+    if (!cycles.enabled) return std::nullopt;
+    const t805::CpuParameters cpu = formats::load_cpu_parameters(formats::locate("", cycles.cpu));
+    const formats::CodeModel code = formats::load_code_model(formats::locate("", cycles.code_model));
+    const t805::Precision precision =
+        cycles.precision == "single" ? t805::Precision::single_precision : t805::Precision::double_precision;
+    const runner::OpsCycles c{.cpu = cpu, .code = code, .precision = precision, .general = general, .links = links,
+                              .forward = forward, .backward = backward};
+    CyclesReport r;
+    if (json) {
+        r.json = cycles_json(c);
+    } else {
+        r.text = cycles_text(c);
+    }
+    return r;
 }
 
 int run_ops(const std::string& robot_path, const std::string& format, dynamics::Predictor predictor,
@@ -134,13 +155,9 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
     dynamics::LinkGraphs general_graphs;
     const std::vector<dynamics::LinkCounts> links = dynamics::count_link_operations(robot, predictor, &link_graphs);
     const dynamics::LinkCounts general = dynamics::count_general_link(predictor, &general_graphs);
-    std::optional<t805::CpuParameters> cpu;
-    std::optional<formats::CodeModel> code;
-    if (cycles.enabled) {
-        cpu = formats::load_cpu_parameters(formats::locate("", cycles.cpu));
-        code = formats::load_code_model(formats::locate("", cycles.code_model));
-    }
-    const t805::Precision precision = precision_of(cycles);
+    const std::optional<CyclesReport> cycles_out =
+        cycles_report(cycles, format == "json", general_graphs, link_graphs, {"F_i", "F", dynamics::forward_quantities},
+                      {"B_i", "B", dynamics::backward_quantities});
     const TaskCounts pf = paper_forward(), pb = paper_backward();
     std::string out;
     if (format == "json") {
@@ -156,7 +173,7 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
                              {"general", link_counts_json(general)},
                              {"links", std::move(items)}};
         Json full = report;
-        if (cpu) full["cycles"] = cycles_json({*cpu, *code, precision, general_graphs, link_graphs});
+        if (cycles_out) full["cycles"] = cycles_out->json;
         out = full.dump() + "\n";
     } else {
         out = fmt::format(
@@ -183,7 +200,7 @@ int run_ops(const std::string& robot_path, const std::string& format, dynamics::
         pline("F<-F", &dynamics::LinkCounts::predict_forward_input);
         pline("B<-B", &dynamics::LinkCounts::predict_backward_input);
         pline("B<-F (2N)", &dynamics::LinkCounts::predict_own_forward_input);
-        if (cpu) out += cycles_text({*cpu, *code, precision, general_graphs, link_graphs});
+        if (cycles_out) out += cycles_out->text;
     }
     std::fputs(out.c_str(), stdout);
     return exit_ok;
@@ -234,23 +251,12 @@ int run_ops_newton_euler(const std::string& robot_path, const std::string& forma
     const std::vector<Quantity> forward_rows = newton_euler_forward_rows();
     const std::vector<Quantity> backward_rows(ne::backward_quantities.begin(), ne::backward_quantities.end());
     // --cycles: NF_i's and NB_i's generated code, from the graphs `tsim run` times.
-    std::optional<std::string> cycles_out;
-    std::optional<Json> cycles_doc;
+    std::optional<CyclesReport> cycles_out;
     if (cycles.enabled) {
-        const auto cpu = formats::load_cpu_parameters(formats::locate("", cycles.cpu));
-        const auto code = formats::load_code_model(formats::locate("", cycles.code_model));
         const auto algorithm = dynamics::Algorithm::newton_euler;
-        const dynamics::LinkGraphs general_graphs = dynamics::general_link_graphs(algorithm, predictor);
-        const std::vector<dynamics::LinkGraphs> link_graphs = dynamics::link_graphs(algorithm, robot, predictor);
-        const runner::OpsCycles c{.cpu = cpu,
-                                  .code = code,
-                                  .precision = precision_of(cycles),
-                                  .general = general_graphs,
-                                  .links = link_graphs,
-                                  .forward = {"NF_i", "NF", forward_rows},
-                                  .backward = {"NB_i", "NB", backward_rows}};
-        if (format == "json") cycles_doc = cycles_json(c);
-        else cycles_out = cycles_text(c);
+        cycles_out = cycles_report(cycles, format == "json", dynamics::general_link_graphs(algorithm, predictor),
+                                   dynamics::link_graphs(algorithm, robot, predictor), {"NF_i", "NF", forward_rows},
+                                   {"NB_i", "NB", backward_rows});
     }
     std::string out;
     if (format == "json") {
@@ -265,7 +271,7 @@ int run_ops_newton_euler(const std::string& robot_path, const std::string& forma
                                       {"general_links", {{"mul", n * one.mul}, {"add", n * one.add}}},
                                       {"hollerbach_1980", {{"mul", closed_mul}, {"add", closed_add}}}}}};
         Json full = report;
-        if (cycles_doc) full["cycles"] = std::move(*cycles_doc);
+        if (cycles_out) full["cycles"] = std::move(cycles_out->json);
         out = full.dump() + "\n";
     } else {
         out = fmt::format(
@@ -283,7 +289,7 @@ int run_ops_newton_euler(const std::string& robot_path, const std::string& forma
         out += fmt::format("\nwhole arm, N = {} joints, mul/add: this robot {}, {} general links {}/{}, "
                            "Hollerbach 1980 (150N-48 / 131N-48) {}/{}\n",
                            n, cell(arm), n, n * one.mul, n * one.add, closed_mul, closed_add);
-        if (cycles_out) out += *cycles_out;
+        if (cycles_out) out += cycles_out->text;
     }
     std::fputs(out.c_str(), stdout);
     return exit_ok;
