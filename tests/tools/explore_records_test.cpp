@@ -143,6 +143,32 @@ TEST_CASE("explore refuses records written with other settings", "[explore][tool
     }
 }
 
+TEST_CASE("explore refuses records of the format without CPU utilisations", "[explore][tools][errors]") {
+    // A climb from a recorded candidate orders its neighbours by the run's CPU utilisations, which
+    // format 1 did not keep: such a file, its settings otherwise this run's, is refused at line 1.
+    const ScratchDir s("explore_format");
+    const std::string dir = s / "out";
+    run_ok(s, with(heuristic_args, {"--out", dir}));
+    const std::string path = dir + "/explore-records.jsonl";
+    auto lines = lines_of(read_file(path));
+    REQUIRE(lines[0].find("{\"tsim_explore_records\":2,") == 0);
+    // Every CPU that ran a task or a routing process: at least the run's processors.
+    REQUIRE(json::parse(lines[1])["run"]["cpus"].size() >= json::parse(lines[1])["run"]["processors"].get<std::size_t>());
+    std::string text = replaced(lines[0], "\"tsim_explore_records\":2", "\"tsim_explore_records\":1") + "\n";
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+        json r = json::parse(lines[k]);
+        if (r.contains("run")) r["run"].erase("cpus");
+        text += r.dump() + "\n";
+    }
+    write_text(path, text);
+    const auto o = tsim::test::run_tsim(with(heuristic_args, {"--out", dir}), s.dir);
+    INFO(o.stderr_text);
+    CHECK(o.code == 2);
+    CHECK(o.stderr_text.find("tsim: error: " + path + ": line 1: records of format 1, this tsim reads format 2 only") == 0);
+    CHECK(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n') == 1);
+    CHECK(o.stdout_text.empty());
+}
+
 TEST_CASE("explore refuses records made before a file the experiment names was edited", "[explore][tools][errors]") {
     // The experiment beside its own copy of the robot (the other files it names are built in).
     const ScratchDir s("explore_inputs");

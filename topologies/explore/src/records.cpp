@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -23,12 +25,18 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* records_stem = "explore-records";
 
+// The records' format. A run's record holds its CPU utilisations, which a climb starting from a
+// recorded candidate needs to look at the busiest processor's neighbours first (climb.cpp,
+// busiest_first); a file of format 1 holds none, so a climb from it could not go the way of an
+// uninterrupted search's: it is refused.
+constexpr int records_format = 2;
+
 std::string file_name(sweep::Shard shard) {
     return shard.whole() ? fmt::format("{}.jsonl", records_stem) : fmt::format("{}.shard-{}-of-{}.jsonl", records_stem, shard.k, shard.n);
 }
 
 Json settings_json(const RecordSettings& s, sweep::Shard shard) {
-    return {{"tsim_explore_records", 1}, {"experiment", s.experiment}, {"fingerprint", fmt::format("{:016x}", s.fingerprint)},
+    return {{"tsim_explore_records", records_format}, {"experiment", s.experiment}, {"fingerprint", fmt::format("{:016x}", s.fingerprint)},
             {"variant", s.variant}, {"objective", s.objective}, {"feeding", s.feeding}, {"budget", s.budget},
             {"seed", s.seed}, {"samples", s.samples}, {"shard", fmt::format("{}/{}", shard.k, shard.n)}};
 }
@@ -39,6 +47,11 @@ void check_settings(const std::string& path, const Json& line, const RecordSetti
     const auto option = [](const std::string& key) {
         return key == "experiment" ? std::string("EXPERIMENT") : key == "fingerprint" ? std::string("the experiment (after --set) or a file it names") : "--" + key;
     };
+    const auto format = line.find("tsim_explore_records");
+    if (format != line.end() && *format != want["tsim_explore_records"])
+        throw formats::InputError(path, "line 1", fmt::format("records of format {}, this tsim reads format {} only (they lack the CPU "
+                                                              "utilisations the climb needs): use another --out folder, or delete the file",
+                                                              format->dump(), records_format));
     for (const auto& [key, value] : want.items()) {
         if (key == "shard") continue;  // any shard's results are this search's
         if (!line.contains(key)) throw formats::InputError(path, "line 1", fmt::format("not a tsim explore records file (no \"{}\")", key));
@@ -63,6 +76,14 @@ Json record_json(std::size_t index, const Evaluated& e) {
     const runner::VariantRun& r = *e.run;
     j["run"] = {{"processors", r.processors}, {"period_ps", r.period.count()}, {"latency_ps", r.latency.count()},
                 {"formula_ps", r.formula.count()}, {"bound_ps", r.bound.count()}, {"c004_connections", r.c004_connections}};
+    // The CPUs' utilisations in the run's order, for the climb (busiest_first); nlohmann writes a
+    // double as a text that reads back to the same double, so a climb from a record orders its
+    // neighbours exactly as one from the run (a utilisation that is not a number, of an empty
+    // window, as null).
+    Json cpus = Json::array();
+    for (const auto& u : r.cpus)
+        cpus.push_back({{"name", u.name}, {"utilisation", std::isfinite(u.utilisation) ? Json(u.utilisation) : Json(nullptr)}});
+    j["run"]["cpus"] = std::move(cpus);
     return j;
 }
 
@@ -90,6 +111,9 @@ Evaluated record_of(const std::string& path, std::size_t line_number, const Json
         run.formula = kernel::Picoseconds(r.at("formula_ps").get<std::int64_t>());
         run.bound = kernel::Picoseconds(r.at("bound_ps").get<std::int64_t>());
         run.c004_connections = r.at("c004_connections").get<std::vector<std::string>>();
+        for (const Json& u : r.at("cpus"))
+            run.cpus.push_back({u.at("name").get<std::string>(), u.at("utilisation").is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                                                                              : u.at("utilisation").get<double>()});
         e.run = std::move(run);
         return e;
     } catch (const nlohmann::json::exception& x) {

@@ -2,14 +2,15 @@
 // `tsim explore --out DIR` keeps every candidate it simulates as one line of a records file in
 // DIR, so that an interrupted search resumes and shards can share their work (topologies/explore/README.md,
 // "Resuming and sharding"). A records file is JSON lines:
-//     {"tsim_explore_records":1,"experiment":"...","fingerprint":"...","variant":"prediction",...}
+//     {"tsim_explore_records":2,"experiment":"...","fingerprint":"...","variant":"prediction",...}
 //     {"index":17,"processors":3,"start":0,"buffering":"double","priority":"none","boards":0,"order":"forward_first",
-//      "layout":"folded","forward":0,"wrap":0,"run":{"processors":3,"period_ps":...}}
+//      "layout":"folded","forward":0,"wrap":0,"run":{"processors":3,"period_ps":...,"cpus":[{"name":"a.T0","utilisation":0.93},...]}}
 // The first line holds the settings the results depend on or that decide which candidates run
 // (experiment and its fingerprint, variant, objective, feeding, budget, seed, samples); a file
 // written with other settings is refused. Then one line per candidate simulated, by its index in
-// the design space, with what the explore output shows of its run (or "deadlock": true). The
-// file is made whole (settings line through a temporary file and a rename); records are appended
+// the design space, with what the explore output and the climb use of its run (the CPUs'
+// utilisations: climb.cpp's busiest_first) or "deadlock": true; a file of another format is
+// refused. The file is made whole (settings line through a temporary file and a rename); records are appended
 // with one write() each batch, so a kill leaves complete lines and at most one incomplete last
 // line, which the next run drops. The unsharded run writes explore-records.jsonl, shard k/n
 // explore-records.shard-k-of-n.jsonl; every run reads all of them, so a folder holding every
