@@ -15,6 +15,7 @@ add_library(tsim_runner
   src/report_cells.cpp
   src/run_report_writers.cpp
   src/sequential_baseline.cpp
+  src/settling.cpp
   src/spawn_order.cpp
   src/stamps.cpp
   src/steady_state.cpp

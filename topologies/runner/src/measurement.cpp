@@ -49,7 +49,7 @@ void Measurement::sample_started(std::size_t t) {
 void Measurement::tau_taken(std::size_t joint, std::size_t t, double tau) {
     sample_done_[t] = std::max(sample_done_[t], kernel_.now());  // the last tau of sample t
     tau_[t][joint] = tau;
-    if (++taus_in_[t] == joints_) window_.completed(t, sample_done_, [this] { return all_accounts(); });
+    if (++taus_in_[t] == joints_) window_.completed(t, SampleTimes{sample_start_, sample_done_}, [this] { return all_accounts(); });
 }
 
 AllAccounts Measurement::all_accounts() const {
@@ -109,7 +109,7 @@ VariantRun Measurement::report(const RunSetup& setup, const kernel::RunResult& r
     r.first_sample = sample_done_[0] - sample_start_[0];
     r.feeding = setup.feeding;
     r.buffering = setup.variant.mapping.buffering;
-    r.startup = startup_of(sample_start_, sample_done_, window.begin, window.end, r.period);
+    r.startup = startup_of(SampleTimes{sample_start_, sample_done_}, window.begin, window.end, r.period);
     r.tau = std::move(tau_);
     r.components = components();
     const FormulaValue f = formula_of(r.variant, r.buffering, r.components);

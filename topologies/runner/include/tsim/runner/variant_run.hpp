@@ -49,10 +49,10 @@ struct UnitUse {
 };
 
 // Start-up, the phase in which the pipelines fill: the time from the first q leaving its source to
-// the first sample's last tau arriving, and how many samples pass before the intervals between
-// successive samples' last tau repeat, with a cycle of `cycle` samples, each within
-// settle_tolerance of the period of the one a cycle earlier (nullopt: no cycle the steady window
-// holds twice), with the time from the first q that happens.
+// the first sample's last tau arriving, and how many samples pass before the samples repeat
+// with a cycle of `cycle` samples: each interval between successive samples' last tau and each
+// latency within settle_tolerance of the period of the one a cycle earlier (settling.hpp;
+// nullopt: no cycle the steady window holds twice), with the time from the first q that happens.
 inline constexpr double settle_tolerance = 0.01;
 struct Startup {
     kernel::Picoseconds first_tau;
