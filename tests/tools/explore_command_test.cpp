@@ -2,7 +2,7 @@
 // earlier results), and the best written with --out, run by `tsim run`, gives exactly the period
 // explore reported (both are simulated; nothing is copied from one to the other but the files),
 // also for a best on fewer boards than the platform's, with tasks at high priority, and of the
-// split and wrapped layouts.
+// split and wrapped layouts; a best that deadlocks fed the other way is flagged.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -45,8 +45,10 @@ TEST_CASE("the best explore writes with --out runs under tsim run with exactly t
     for (const std::string feeding : {"free_running", "host_fed"}) {
         const std::string dir = s / ("best_" + feeding);
         const json found = json::parse(run_ok(s, {"explore", experiment, "--feeding", feeding, "--budget", "6",
-                                                  "--climb", "100", "--jobs", "2", "--out", dir, "--format", "json"}));
+                                                  "--climb", "80", "--jobs", "2", "--out", dir, "--format", "json"}));
         REQUIRE(found["best"]["experiment"] == dir + "/experiment.json");
+        CHECK(found["best"]["layout"] == "climbed");
+        REQUIRE(found["best"]["other_feeding_deadlocks"] == false);  // else tsim run exits 3 (the case below)
         const json ran = json::parse(run_ok(s, {"run", dir + "/experiment.json", "--format", "json"}));
         REQUIRE(ran["variants"].size() == 1);
         const json& report = feeding == "host_fed" ? ran["variants"][0] : ran["variants"][0]["free_running"];
@@ -55,6 +57,29 @@ TEST_CASE("the best explore writes with --out runs under tsim run with exactly t
         CHECK(report["latency_s"] == found["best"]["latency_s"]);
         CHECK(ran["variants"][0]["processors"] == found["best"]["processors"]);
     }
+}
+
+TEST_CASE("a best that deadlocks fed the other way is flagged, and tsim run on it exits 3 naming that feeding", "[explore][tools]") {
+    // The prediction version host fed, 6 candidates and a climb of 100 runs: the climb reaches a
+    // single-buffered placement whose routed messages share links; at the free-running pace they
+    // block each other (explore cannot know without running it: tsim run runs both feedings).
+    const ScratchDir s("explore_other_feeding");
+    const std::string dir = s / "best";
+    const auto o = tsim::test::run_tsim({"explore", experiment, "--feeding", "host_fed", "--budget", "6", "--climb", "100", "--jobs", "2",
+                                         "--out", dir, "--format", "json"},
+                                        s.dir);
+    INFO(o.stderr_text);
+    REQUIRE(o.code == 0);
+    const json found = json::parse(o.stdout_text);
+    CHECK(found["best"]["buffering"] == "single");
+    CHECK(found["best"]["other_feeding_deadlocks"] == true);
+    CHECK(o.stderr_text == "tsim explore: warning: the best deadlocks free running, so tsim run " + dir +
+                               "/experiment.json exits 3 on it (it runs both feedings); double buffering or another placement may avoid that\n");
+    const auto ran = tsim::test::run_tsim({"run", dir + "/experiment.json"}, s.dir);
+    INFO(ran.stderr_text);
+    CHECK(ran.code == 3);
+    CHECK(ran.stderr_text.find("the prediction variant (free_running) deadlocked") != std::string::npos);
+    CHECK(ran.stdout_text.empty());
 }
 
 TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under tsim run with exactly the period explore found",

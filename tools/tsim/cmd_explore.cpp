@@ -146,12 +146,19 @@ int explore(const ExploreOptions& o) {
     if (o.climb > 0) climbed = climb({e, v, robot, hardware, samples, feeding, o.jobs}, result.evaluated, objective, o.climb);
     ExploreReport rep{e, v, o.objective, o.feeding, o.climb, limits, result, std::move(climbed), {}, ""};
     rep.best = best_variant(v, result, rep.climbed, objective, robot.joints(), e.algorithm);
+    rep.other_feeding_deadlocks = other_feeding_deadlocks({e, v, robot, hardware, samples, feeding, o.jobs}, rep.best);
     if (!o.out.empty()) {
         write_candidate(o.out, candidate_files(document, e, rep.best, samples, o.out));
         rep.written = (fs::path(o.out) / candidate_experiment_file).string();
     }
     const std::string text = o.format == "json" ? explore_json(rep) : explore_table(rep);
     std::fputs(text.c_str(), stdout);
+    // tsim run runs every variant both ways: a best that deadlocks the other way makes it exit 3.
+    if (rep.other_feeding_deadlocks)
+        std::fprintf(stderr, "tsim explore: warning: the best deadlocks %s, so tsim run%s exits 3 on it (it runs both feedings); "
+                     "double buffering or another placement may avoid that\n",
+                     feeding == Feeding::host_fed ? "free running" : "fed by the host",
+                     rep.written.empty() ? "" : (" " + rep.written).c_str());
     return exit_ok;
 }
 

@@ -96,6 +96,7 @@ Json best_json(const ExploreReport& rep) {
     }
     best["placement"] = placement_json(rep.best);
     best["experiment"] = rep.written.empty() ? Json(nullptr) : Json(rep.written);
+    best["other_feeding_deadlocks"] = rep.other_feeding_deadlocks;
     return best;
 }
 
@@ -147,6 +148,14 @@ bool climb_improved(const SearchResult& result, const std::optional<ClimbResult>
     return climbed && objective_of(climbed->run, objective) < objective_of(*result.evaluated[result.front.back()].run, objective);
 }
 bool climb_improved(const ExploreReport& rep) { return climb_improved(rep.result, rep.climbed, rep.limits.objective); }
+
+bool other_feeding_deadlocks(const EvaluationSetting& setting, const VariantSpec& best) {
+    EvaluationSetting other = setting;
+    other.feeding = setting.feeding == formats::Feeding::host_fed ? formats::Feeding::free_running : formats::Feeding::host_fed;
+    other.jobs = 1;
+    other.done_one = {};
+    return !evaluate_variants(other, 1, [&](std::size_t) { return best; }).front().has_value();
+}
 
 VariantSpec best_variant(const VariantSpec& base, const SearchResult& result, const std::optional<ClimbResult>& climbed, Objective objective,
                          std::size_t joints, formats::Algorithm algorithm) {

@@ -25,7 +25,15 @@ struct ExploreReport {
     std::optional<ClimbResult> climbed;  // none with --climb 0
     formats::VariantSpec best;           // the best placement as it runs (best_variant)
     std::string written;                 // the best's experiment file, or "" without --out
+    // Whether the best deadlocks fed the other way (other_feeding_deadlocks): `tsim run` runs every
+    // variant both ways, so on the written experiment it then exits 3, and the output says so.
+    bool other_feeding_deadlocks = false;
 };
+
+// The best (as best_variant gives it) simulated fed the other way from the search's `setting`:
+// whether it deadlocks. A placement of single-buffered messages sharing links can deadlock at one
+// pace and not at another (topologies/explore/README.md, "The best as files").
+bool other_feeding_deadlocks(const EvaluationSetting& setting, const formats::VariantSpec& best);
 
 // Whether the climb reached a placement better than the search's best (by limits.objective).
 bool climb_improved(const SearchResult& result, const std::optional<ClimbResult>& climbed, Objective objective);
