@@ -1,0 +1,4 @@
+$ d=$(mktemp -d) && trap 'rm -rf "$d"' EXIT && cd "$d" && tsim explore configs/experiments/fast9_puma560.json --feeding host_fed --budget 6 --climb 100 --out best > /dev/null && tsim run best/experiment.json > /dev/null
+tsim explore: warning: the best deadlocks free running, so tsim run best/experiment.json exits 3 on it (it runs both feedings); double buffering or another placement may avoid that
+tsim: deadlock: best/experiment.json: /variants/0: the prediction variant (free_running) deadlocked at 5059.320 us of simulated time with 84 processes blocked: mux a.T0.link2 (on alt(B3->B2 hop 0, F3->B2 hop 0)), demux a.T0.link2 (on a.T0.link2 header), mux a.T1.link2 (on alt(B3->B2 hop 1, F3->B2 hop 1)), demux a.T1.link2 (on B3->B2 arrived), mux a.T3.link2 (on a.T3.link2 header), demux a.T3.link2 (on F1->B1 arrived) and 78 more; messages sharing a link can block each other with single buffering: try "buffering": "double" in the mapping
+[exit 3]
