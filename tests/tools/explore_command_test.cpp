@@ -97,15 +97,18 @@ TEST_CASE("a best on fewer boards, or with tasks at high priority, runs under ts
     const std::string file = s / "modified_on_two.json";
     std::ofstream(file) << x.dump();
     // The sequential version (every task on one T805) of the default job: its own layout's
-    // 8 candidates; when this was written its F tasks at high priority were the best, host fed and
-    // free running (the REQUIRE below keeps the test about priorities if that changes).
-    for (const auto& [explored, variant, feeding] : {std::tuple{file, "modified", "free_running"}, std::tuple{file, "modified", "host_fed"},
-                                                     std::tuple{experiment, "sequential", "free_running"},
-                                                     std::tuple{experiment, "sequential", "host_fed"}}) {
+    // 8 candidates. Host fed, its F tasks at high priority give the shortest period (2480.90 us
+    // against 2481.28 with none); free running the periods tie (2387.30 us, the first candidate,
+    // none at high priority, wins), and its B tasks at high priority give the shortest latency
+    // (6636.68 us against 7090.98: each B_i runs as soon as its inputs are there), so that search
+    // minimises the latency. The REQUIRE below keeps the test about priorities if that changes.
+    for (const auto& [explored, variant, feeding, objective] :
+         {std::tuple{file, "modified", "free_running", "period"}, std::tuple{file, "modified", "host_fed", "period"},
+          std::tuple{experiment, "sequential", "free_running", "latency"}, std::tuple{experiment, "sequential", "host_fed", "period"}}) {
         const std::string dir = s / (std::string(variant) + "_" + feeding);
-        const json found = json::parse(run_ok(s, {"explore", explored, "--variant", variant, "--feeding", feeding, "--budget", "8",
-                                                  "--climb", "0", "--out", dir, "--format", "json"}));
-        INFO(variant << " " << feeding);
+        const json found = json::parse(run_ok(s, {"explore", explored, "--variant", variant, "--feeding", feeding, "--objective", objective,
+                                                  "--budget", "8", "--climb", "0", "--out", dir, "--format", "json"}));
+        INFO(variant << " " << feeding << " " << objective);
         CHECK(found["best"]["boards"] == json::array({"a"}));
         if (std::string(variant) == "sequential") REQUIRE(found["best"]["high_priority"] != "none");
         const json platform = json::parse(std::ifstream(dir + "/platform.json"));

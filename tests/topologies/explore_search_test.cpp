@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "runner_test_support.hpp"
 #include "support/scratch_dir.hpp"
@@ -161,34 +162,50 @@ TEST_CASE("a candidate written as files runs under the ordinary experiment reade
     }
 }
 
-TEST_CASE("a candidate whose B tasks spawned first change its period runs from its files with exactly that period",
+TEST_CASE("spawning a processor's B tasks first changes no run, and a B-first candidate's files keep the order",
           "[explore][order]") {
-    // The wavefront host fed on 3 processors from a.T0, double-buffered, every task low: when this
-    // was written the only placement of the default job's spaces where spawning B first changed
-    // the run (the REQUIRE keeps the test about the order if that changes). Its files must carry
-    // the order, or tsim run would give the F-first period.
+    // Each task's loop begins with an input, so the spawn order of the tasks sharing a processor
+    // only decides whose first instructions run first: each then waits for its input, and the
+    // ready queue follows the order the inputs arrive in. No candidate of the shipped experiments'
+    // spaces runs differently B first (every F-first/B-first pair `tsim explore --budget 400
+    // --climb 0` simulates, fed both ways: topologies/explore/README.md, "Spawn order"); here the
+    // wavefront on 3 processors (double-buffered, host fed), the default job's modified version
+    // on 3 (free running) and its sequential version (host fed). The written mapping lists the B
+    // tasks first, and run from the files it gives exactly the B-first run.
     const std::string file = source_path("configs/experiments/fast9_puma560_wavefront.json");
     const nlohmann::json document = load_json_file(file);
     const Experiment e = read_experiment(document, file);
     const auto robot = load_robot(e.robot_path);
     const auto hardware = load_hardware(e);
-    const VariantSpec& wavefront = e.variants[3];
-    REQUIRE(wavefront.variant == Variant::wavefront);
-    Candidate c{.processors = 3, .buffering = Buffering::double_, .start = 0, .boards = 1};
-    const VariantRun f_first = run_variant(
-        {.experiment = e, .variant = candidate_variant(wavefront, c, 6), .robot = robot, .hardware = hardware, .samples = e.samples});
-    c.order = SharedOrder::backward_first;
-    const VariantSpec v = candidate_variant(wavefront, c, 6);
-    const VariantRun b_first = run_variant({.experiment = e, .variant = v, .robot = robot, .hardware = hardware, .samples = e.samples});
-    REQUIRE(b_first.period != f_first.period);
-    const tsim::test::ScratchDir dir("explore_files_order");
-    const CandidateFiles files = candidate_files(document, e, v, e.samples, dir.dir.string());
-    const Experiment back = written_back(files, dir);
-    REQUIRE(back.variants.size() == 1);
-    const auto back_robot = load_robot(back.robot_path);
-    const auto back_hardware = load_hardware(back);
-    const VariantRun again =
-        run_variant({.experiment = back, .variant = back.variants[0], .robot = back_robot, .hardware = back_hardware, .samples = back.samples});
-    CHECK(again.period == b_first.period);
-    CHECK(again.latency == b_first.latency);
+    REQUIRE(e.variants[0].variant == Variant::sequential);
+    REQUIRE(e.variants[2].variant == Variant::modified);
+    REQUIRE(e.variants[3].variant == Variant::wavefront);
+    const std::tuple<std::size_t, Candidate, Feeding> cases[] = {
+        {3, Candidate{.processors = 3, .buffering = Buffering::double_, .start = 0, .boards = 1}, Feeding::host_fed},
+        {2, Candidate{.processors = 3, .buffering = Buffering::single, .start = 0, .boards = 1}, Feeding::free_running},
+        {0, Candidate{.processors = 1, .buffering = Buffering::single, .start = 0, .boards = 1}, Feeding::host_fed}};
+    for (auto [variant, c, feeding] : cases) {
+        const VariantSpec& base = e.variants[variant];
+        INFO(to_string(base.variant) << " on " << c.processors << " processors, " << to_string(feeding));
+        const VariantRun f_first = run_variant({.experiment = e, .variant = candidate_variant(base, c, 6), .robot = robot,
+                                                .hardware = hardware, .samples = e.samples, .feeding = feeding});
+        c.order = SharedOrder::backward_first;
+        const VariantSpec v = candidate_variant(base, c, 6);
+        const VariantRun b_first =
+            run_variant({.experiment = e, .variant = v, .robot = robot, .hardware = hardware, .samples = e.samples, .feeding = feeding});
+        CHECK(b_first.period == f_first.period);
+        CHECK(b_first.latency == f_first.latency);
+        CHECK(b_first.first_sample == f_first.first_sample);
+        const tsim::test::ScratchDir dir("explore_files_order");
+        const CandidateFiles files = candidate_files(document, e, v, e.samples, dir.dir.string());
+        CHECK(files.mapping["tasks"][0]["task"].get<std::string>()[0] == 'B');
+        const Experiment back = written_back(files, dir);
+        REQUIRE(back.variants.size() == 1);
+        const auto back_robot = load_robot(back.robot_path);
+        const auto back_hardware = load_hardware(back);
+        const VariantRun again = run_variant({.experiment = back, .variant = back.variants[0], .robot = back_robot,
+                                              .hardware = back_hardware, .samples = back.samples, .feeding = feeding});
+        CHECK(again.period == b_first.period);
+        CHECK(again.latency == b_first.latency);
+    }
 }
