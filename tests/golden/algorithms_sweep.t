@@ -4,11 +4,11 @@ algorithms: the Lagrangian (lagrange) against Newton-Euler (newton_euler) on gen
 period, lagrange / newton_euler (* within 25%: at most 1.25 times)
     host fed                         free running
   N sequential prediction   modified  sequential prediction   modified
-  2      1.86       1.64       1.98        1.96       1.81       2.19
+  2      1.86       1.64       1.98        1.99       1.81       2.19
   3      1.90       1.08*      1.75        1.96       1.88       2.19
   4      1.86       1.29       1.27        1.95       1.80       2.21
   5      1.89       1.26       1.11*       1.95       1.75       2.21
-  6      1.89       1.15*      1.13*       1.95       1.80       2.08
+  6      1.89       1.15*      1.13*       1.95       1.80       2.11
   7      1.89       1.09*      1.13*       1.95       1.82       2.08
   8      1.88       1.06*      1.06*       1.95       1.82       2.08
   9      1.88       1.26       1.15*       1.95       1.82       2.08
@@ -20,17 +20,17 @@ within 25% (period): host fed prediction at N = 3, 6-8, 10-12; host fed modified
 latency, lagrange / newton_euler (* within 25%: at most 1.25 times)
     host fed                         free running
   N sequential prediction   modified  sequential prediction   modified
-  2      1.69       2.58       2.07        1.81       3.67       2.16
+  2      1.69       2.58       2.07        1.78       3.67       2.16
   3      1.71       2.91       2.80        1.78       4.66       2.17
-  4      1.76       3.53       2.06        1.79       3.71       2.09
+  4      1.76       3.53       2.06        1.79       3.42       2.09
   5      1.80       3.66       1.81        1.88       4.44       2.00
-  6      1.84       3.76       1.45        1.92       3.04       1.96
-  7      1.88       4.05       1.39        1.94       3.01       2.01
-  8      1.86       4.06       1.34        1.95       2.89       2.10
-  9      1.88       4.81       1.34        1.96       2.76       2.25
- 10      1.89       3.72       1.26        1.97       2.78       2.34
- 11      1.97       5.22       1.24*       1.98       2.70       2.41
- 12      1.96       5.45       1.23*       1.99       2.60       2.53
+  6      1.84       3.76       1.45        1.92       2.81       1.94
+  7      1.88       4.05       1.39        1.94       2.85       2.00
+  8      1.86       4.06       1.34        1.95       2.99       2.09
+  9      1.88       4.81       1.34        1.96       2.83       2.18
+ 10      1.89       3.72       1.26        1.97       2.69       2.27
+ 11      1.97       5.22       1.24*       1.98       2.58       2.38
+ 12      1.96       5.45       1.23*       1.99       2.52       2.45
 within 25% (latency): host fed modified at N = 11-12; nowhere else
 
 host fed = free running + host I/O (us): each algorithm's (L lagrange, NE newton_euler) free-running period and its host I/O, the host-fed period minus the free-running one
@@ -38,23 +38,23 @@ host fed = free running + host I/O (us): each algorithm's (L lagrange, NE newton
   N    L free    L host   NE free   NE host     L free    L host   NE free   NE host
   2    314.40     62.37    173.47     56.64     442.98     56.44    201.95     50.51
   3    325.35     71.35    173.03    195.90     466.90    176.11    212.95    154.80
-  4    325.35    303.86    180.99    306.69     471.63    126.21    212.95    259.50
-  5    325.35    443.38    185.62    426.11     471.02    186.49    212.95    381.40
-  6    420.21    413.97    232.81    493.39     442.01    358.11    212.95    495.36
-  7    420.21    530.85    231.06    642.32     442.01    517.29    212.95    636.24
-  8    420.21    625.19    231.06    756.51     442.01    569.85    212.95    741.36
-  9    420.21    970.93    231.06    869.21     441.98    782.70    212.95    852.92
- 10    420.21    830.47    231.06    999.74     441.98    781.29    212.95    968.04
- 11    420.21   1053.03    231.06   1128.20     441.98    916.31    212.95   1088.33
- 12    420.21   1198.63    231.06   1234.06     441.98   1045.18    212.95   1203.02
+  4    325.35    303.86    181.20    306.48     471.63    126.21    212.95    259.50
+  5    325.60    443.13    185.62    426.11     471.02    186.49    212.95    381.40
+  6    420.21    413.97    232.81    493.39     448.40    351.73    212.95    495.36
+  7    420.21    530.85    231.06    642.32     441.99    517.31    212.95    636.24
+  8    420.21    625.19    231.06    756.51     441.99    569.87    212.95    741.36
+  9    420.21    970.93    231.06    869.21     441.99    782.68    212.95    852.92
+ 10    420.21    830.47    231.06    999.74     441.99    781.27    212.95    968.04
+ 11    420.21   1053.03    231.06   1128.20     441.99    916.30    212.95   1088.33
+ 12    420.21   1198.63    231.06   1234.06     441.99   1045.17    212.95   1203.02
 
 terms of the period (us): period = compute + transfer + the breakdown of `tsim run` on the critical processor
 (compute: the task times in the formula; transfer: t(F->F) in the prediction version's); host I/O = host-fed period - free-running period
   N version     feeding       algorithm       period  compute transfer channel forward     I/O   sched    wait   share host I/O
   2 sequential  host_fed      lagrange        803.50   725.10     0.00   37.85   16.30    4.00   20.25    0.00    0.00    25.20
-  2 sequential  host_fed      newton_euler    431.17   358.50     0.00   25.80   16.30    4.00   18.00    8.57    0.00    33.77
+  2 sequential  host_fed      newton_euler    431.17   358.50     0.00   25.80   16.30    4.00   18.00    8.57    0.00    39.27
   2 sequential  free_running  lagrange        778.30   725.10     0.00   37.95    0.00    4.00   11.25    0.00    0.00        -
-  2 sequential  free_running  newton_euler    397.40   358.50     0.00   25.82    0.00    4.08    9.00    0.00    0.00        -
+  2 sequential  free_running  newton_euler    391.89   358.50     0.00   25.31    0.00    4.09    8.72   -4.73    0.00        -
   2 prediction  host_fed      lagrange        376.77   209.90   116.57    5.75   35.25    2.00   21.00  -13.70    0.00    62.37
   2 prediction  host_fed      newton_euler    230.12   141.40    40.72    5.75   32.85    2.00   21.00  -13.60    0.00    56.64
   2 prediction  free_running  lagrange        314.40   209.90   100.87    5.70    0.00    1.00    3.00   -6.07    0.00        -
@@ -71,19 +71,19 @@ terms of the period (us): period = compute + transfer + the breakdown of `tsim r
   6 prediction  host_fed      newton_euler    726.20   141.40    64.15    8.65   54.30    2.25   32.25  423.19    0.00   493.39
   6 prediction  free_running  lagrange        420.21   209.90   179.96   13.55   32.95    1.00   19.50  -36.65    0.00        -
   6 prediction  free_running  newton_euler    232.81   141.40    62.92    8.90   21.20    1.00   15.00  -17.61    0.00        -
-  6 modified    host_fed      lagrange        800.13   362.55     0.00   15.70  147.55    2.25   62.81  209.27    0.00   358.11
+  6 modified    host_fed      lagrange        800.13   362.55     0.00   15.70  147.55    2.25   62.81  209.27    0.00   351.73
   6 modified    host_fed      newton_euler    708.30   179.25     0.00   11.95  135.95    2.25   60.00  318.91    0.00   495.36
-  6 modified    free_running  lagrange        442.01   362.55     0.00   17.50   13.65    2.00   11.25   35.06    0.00        -
-  6 modified    free_running  newton_euler    212.95   179.25     0.00   13.11    1.95    2.00    6.12   10.52    0.00        -
+  6 modified    free_running  lagrange        448.40   362.55     0.00   18.36   13.77    2.25   11.81   39.65    0.00        -
+  6 modified    free_running  newton_euler    212.95   179.25     0.00   12.75    1.95    2.00    6.00   11.00    0.00        -
  12 sequential  host_fed      lagrange       5043.88  4350.60     0.00  324.35  187.80   24.00  157.12    0.00    0.00   243.07
  12 sequential  host_fed      newton_euler   2696.35  2151.00     0.00  206.42  187.80   24.38  126.75    0.00    0.00   237.45
  12 sequential  free_running  lagrange       4800.80  4350.60     0.00  324.95    0.00   24.00  101.25    0.00    0.00        -
  12 sequential  free_running  newton_euler   2458.90  2151.00     0.00  207.40    0.00   24.00   76.50    0.00    0.00        -
  12 prediction  host_fed      lagrange       1618.84   209.90   195.65   13.25   26.80    2.25   15.75 1155.24    0.00  1198.63
  12 prediction  host_fed      newton_euler   1465.12   141.40    74.09    8.65  231.30    2.25   85.50  921.93    0.00  1234.06
- 12 prediction  free_running  lagrange        420.21   209.90   192.49   12.96   17.34    1.00   11.75  -25.23    0.00        -
+ 12 prediction  free_running  lagrange        420.21   209.90   192.49   13.09   16.94    1.00   11.72  -24.94    0.00        -
  12 prediction  free_running  newton_euler    231.06   141.40    62.94    8.05   14.40    1.00   10.50   -7.23    0.00        -
- 12 modified    host_fed      lagrange       1487.16   362.55     0.00   15.70  387.53    2.25  115.12  604.00    0.00  1045.18
+ 12 modified    host_fed      lagrange       1487.16   362.55     0.00   15.70  387.53    2.25  115.12  604.00    0.00  1045.17
  12 modified    host_fed      newton_euler   1415.97   179.25     0.00   11.95  375.95    2.25  114.75  731.82    0.00  1203.02
- 12 modified    free_running  lagrange        441.98   362.55     0.00   17.50   13.65    2.00   11.25   35.03    0.00        -
- 12 modified    free_running  newton_euler    212.95   179.25     0.00   13.18    1.95    2.00    6.15   10.42    0.00        -
+ 12 modified    free_running  lagrange        441.99   362.55     0.00   17.50   13.65    2.00   11.25   35.04    0.00        -
+ 12 modified    free_running  newton_euler    212.95   179.25     0.00   13.02    1.95    2.00    6.09   10.64    0.00        -

@@ -3,14 +3,14 @@ fast9_puma560: 6 joints, 20 samples, dt 0.001 s, float precision, hold predictor
 
 host fed (the paper's scheme: the host sends q, q', q'' and collects tau every sample)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2481.28    2175.30  1.141    5912.52    4522.43     1/2    4522.43     1.00   1.00  fast9x1
+sequential            1    2481.28    2175.30  1.141    5912.52    4522.43     2/2    5334.43     1.00   1.00  fast9x1
 prediction           12     834.18     390.81  2.134    1421.21    3571.36     6/1    6995.67     2.97   0.25  fast9x2
 modified              6     800.13     362.55  2.207    1499.74    3438.85       -          -     3.10   0.52  fast9x1
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    2387.30    2175.30  1.097    7090.98    4613.85     1/2    4613.85     1.00   1.00  fast9x1
-prediction           12     420.21     389.86  1.078    1410.12    3202.51     7/1    5046.61     5.68   0.47  fast9x2
-modified              6     442.01     362.55  1.219    1461.59    2928.43     6/1    4972.79     5.40   0.90  fast9x1
+sequential            1    2387.30    2175.30  1.097    7090.98    4613.85     3/2    9388.45     1.00   1.00  fast9x1
+prediction           12     420.21     389.86  1.078    1462.66    3202.51       -          -     5.68   0.47  fast9x2
+modified              6     448.40     362.55  1.237    1449.56    2928.43       -          -     5.32   0.89  fast9x1
 
-host I/O (host-fed period - free-running period): sequential 93.97 prediction 413.97 modified 358.11
+host I/O (host-fed period - free-running period): sequential 93.97 prediction 413.97 modified 351.73

@@ -10,7 +10,7 @@ modified double       6     820.17     362.55  2.262    1520.64    3713.68      
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12     420.21     389.86  1.078    1620.28    3202.51     7/1    5046.61     5.68   0.47  fast9x2
+prediction           12     420.21     389.86  1.078    1620.28    3202.51    15/1    8408.07     5.68   0.47  fast9x2
 prediction double    12     312.38     212.16  1.472    1313.46    3429.96       -          -     7.64   0.64  fast9x2
 modified              6     466.54     362.55  1.287    1417.72    2928.43       -          -     5.12   0.85  fast9x1
-modified double       6     456.95     362.55  1.260    1733.15    3203.82    10/1    7141.76     5.22   0.87  fast9x1
+modified double       6     456.95     362.55  1.260    1733.15    3203.82    11/1    7598.71     5.22   0.87  fast9x1

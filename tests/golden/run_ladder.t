@@ -8,7 +8,7 @@ prediction double    12     907.20     209.90  4.322    1511.59    3688.06     5
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-prediction           12     420.21     389.86  1.078    1410.12    3202.51     7/1    5046.61     5.68   0.47  fast9x2_ladder
+prediction           12     420.21     389.86  1.078    1462.66    3202.51       -          -     5.68   0.47  fast9x2_ladder
 prediction double    12     307.73     209.90  1.466    1261.62    3429.96       -          -     7.76   0.65  fast9x2_ladder
 
 host I/O (host-fed period - free-running period): prediction 413.97 prediction double 599.47

@@ -9,8 +9,8 @@ modified              6     708.30     179.25  3.951    1035.04    2084.75     5
 
 free running (trajectory in each F_i's memory, tau taken on B_i's transputer; no host link traffic)
 variant           procs     period    formula  ratio    latency    1st tau  settle settled at  speedup effic.  platform
-sequential            1    1222.00    1075.50  1.136    3701.55    2418.75     1/2    2418.75     1.00   1.00  fast9x1
-prediction           12     232.81     204.32  1.139     463.69    1510.59     7/1    2114.07     5.25   0.44  fast9x2
-modified              6     212.95     179.25  1.188     747.50    1521.75     6/1    2487.69     5.74   0.96  fast9x1
+sequential            1    1222.00    1075.50  1.136    3701.55    2418.75     3/2    4862.75     1.00   1.00  fast9x1
+prediction           12     232.81     204.32  1.139     521.01    1510.59       -          -     5.25   0.44  fast9x2
+modified              6     212.95     179.25  1.188     747.53    1521.75     8/1    2915.34     5.74   0.96  fast9x1
 
 host I/O (host-fed period - free-running period): sequential 92.47 prediction 493.38 modified 495.36
