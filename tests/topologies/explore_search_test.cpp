@@ -168,7 +168,7 @@ TEST_CASE("spawning a processor's B tasks first changes no run, and a B-first ca
     // only decides whose first instructions run first: each then waits for its input, and the
     // ready queue follows the order the inputs arrive in. No candidate of the shipped experiments'
     // spaces runs differently B first (every F-first/B-first pair `tsim explore --budget 400
-    // --climb 0` simulates, fed both ways: topologies/explore/README.md, "Spawn order"); here the
+    // --climb 0` simulates, fed both ways: topologies/explore/README.md, "The spawn order"); here the
     // wavefront on 3 processors (double-buffered, host fed), the default job's modified version
     // on 3 (free running) and its sequential version (host fed). The written mapping lists the B
     // tasks first, and run from the files it gives exactly the B-first run.
