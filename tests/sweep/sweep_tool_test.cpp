@@ -135,14 +135,14 @@ TEST_CASE("tsim sweep warns of each run below its lower bound, hidden baselines 
 TEST_CASE("a deadlock in a sweep run exits 3 naming the run, and the runs before it stay in the table") {
     const tsim::test::ScratchDir s("tsim-sweep-deadlock");
     // The hand-written mapping of the bad-input corpus: double-buffered it runs, single-buffered
-    // and host fed (as a sweep runs it) it deadlocks within 10 samples
+    // and free running it deadlocks at 926 us of simulated time
     // (tests/bad_input/experiment_deadlocking_mapping.json says why).
     { std::ofstream(s / "sweep.json") << R"({"kind": "sweep", "experiment": ")" TSIM_SOURCE_DIR
-          R"(/tests/bad_input/experiment_deadlocking_mapping.json", "set": {"samples": 10},
-          "vary": {"set:variants.0.mapping.buffering": ["double", "single"]}})"; }
+          R"(/tests/bad_input/experiment_deadlocking_mapping.json", "set": {"samples": 20},
+          "vary": {"feeding": ["free_running"], "set:variants.0.mapping.buffering": ["double", "single"]}})"; }
     const auto first = tsim::test::run_tsim({"sweep", s / "sweep.json", "--out", s / "table.csv"}, s.dir);
     CHECK(first.code == 3);
-    CHECK(first.stderr_text.find("sweep run 1 of 2 (variants.0.mapping.buffering=single)") != std::string::npos);
+    CHECK(first.stderr_text.find("sweep run 1 of 2 (feeding=free_running, variants.0.mapping.buffering=single)") != std::string::npos);
     CHECK(std::count(first.stderr_text.begin(), first.stderr_text.end(), '\n') == 1);
     // Run 0's row is in the table (header, one row per variant: one).
     const std::string table = read_file(s / "table.csv");
@@ -151,7 +151,7 @@ TEST_CASE("a deadlock in a sweep run exits 3 naming the run, and the runs before
     std::vector<std::string> lines;
     while (std::getline(in, line)) lines.push_back(line);
     REQUIRE(lines.size() == 2);
-    CHECK(lines[1].starts_with("0,double,"));
+    CHECK(lines[1].starts_with("0,free_running,double,"));
 
     // Resuming skips run 0 (its row is not written again) and stops at run 1 once more.
     const auto resumed = tsim::test::run_tsim({"sweep", s / "sweep.json", "--out", s / "table.csv"}, s.dir);
