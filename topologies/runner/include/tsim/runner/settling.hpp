@@ -10,8 +10,9 @@
 // latency still moves: samples then leave at a steady rate that the samples entering do not match
 // yet (queues are still forming or emptying in the pipelines), and the intervals change once they
 // do. So a constant interval with a falling latency is a phase of the start-up, not its end (the
-// default job's modified version free running: intervals within 0.1% of 442 us from sample 7 to
-// 15 while the latency falls from 1726 to 1450 us; then a cycle of 28, topologies/runner/README.md).
+// default job's modified version free running: samples 6 to 15 complete within 0.1% of 442 us
+// apart while their latency falls from 1673 to 1431 us; then a cycle of 28,
+// topologies/runner/README.md).
 #include <cstddef>
 #include <optional>
 #include <vector>
