@@ -93,7 +93,7 @@ tsim::sweep::Sweep two_systems() {
 
 SimulatedRun with_sequential(long long ps) {
     SimulatedRun r;
-    r.sequential = tsim::kernel::Picoseconds(ps);
+    r.baseline.period = tsim::kernel::Picoseconds(ps);
     return r;
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("a system is simulated once however many of its runs ask at once, and 
             asking.count_down();
             const auto result = shared.get(run, simulate);
             if (result.simulated) ++simulated_here;
-            CHECK(result.run->sequential == tsim::kernel::Picoseconds(42));
+            CHECK(result.run->baseline.period == tsim::kernel::Picoseconds(42));
         });
     for (auto& t : threads) t.join();
     CHECK(made == 1);

@@ -58,9 +58,7 @@ SimulatedRun simulate(const SweepRun& run, const Experiment& e, const dynamics::
         out.variants.push_back(run_variant({.experiment = e, .variant = v, .robot = robot, .hardware = hardware, .samples = e.samples, .feeding = run.feeding}));
         periods.push_back(out.variants.back().period);
     }
-    runner::SequentialBaseline baseline = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
-    out.sequential = baseline.period;
-    out.baseline = std::move(baseline.simulated);
+    out.baseline = sequential_baseline(e, periods, robot, hardware, e.samples, run.feeding);
     return out;
 }
 
@@ -77,12 +75,12 @@ std::vector<MetricRow> run_experiment(const SweepRun& run, SharedSimulations* sh
     if (not_steady)
         for (const auto& r : runs)
             if (!steady(r)) not_steady(run, r, false);
-    if (not_steady && result.run->baseline && !steady(*result.run->baseline)) not_steady(run, *result.run->baseline, true);
+    if (const auto& b = result.run->baseline.simulated; not_steady && b && !steady(*b)) not_steady(run, *b, true);
     if (!result.simulated)
         for (auto& r : runs) r.tau = library_torques(e, robot, r.variant, e.samples);
     RunReport report{run_report_header(e, robot.joints(), e.samples), {}};
     for (const auto& r : runs) {
-        const MeasuredRun measured[] = {{&r, speedup(result.run->sequential, r.period)}};
+        const MeasuredRun measured[] = {{&r, speedup(result.run->baseline.period, r.period)}};
         report.variants.push_back(variant_report(measured));
     }
     Experiment exact = e;

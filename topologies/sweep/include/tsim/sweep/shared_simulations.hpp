@@ -18,17 +18,17 @@
 #include <vector>
 
 #include "tsim/kernel/time.hpp"
+#include "tsim/runner/sequential_baseline.hpp"
 #include "tsim/runner/variant_run.hpp"
 #include "tsim/sweep/sweep_systems.hpp"
 
 namespace tsim::sweep {
 
-// What simulating a run's experiment gives: each variant's run and the sequential baseline's period,
-// with the run simulated for it when the experiment lists no sequential variant.
+// What simulating a run's experiment gives: each variant's run and the speedup's sequential
+// baseline (sequential_baseline.hpp).
 struct SimulatedRun {
     std::vector<runner::VariantRun> variants;
-    kernel::Picoseconds sequential;
-    std::optional<runner::VariantRun> baseline;
+    runner::SequentialBaseline baseline;
 };
 
 class SharedSimulations {
